@@ -1,0 +1,36 @@
+//! # suregrasp-core
+//!
+//! The exact analysis behind suregrasp, after R. C. Brost, *Planning Robot Grasping Motions in
+//! the Presence of Uncertainty* (CMU-RI-TR-85-12, 1985). Pure: no I/O, no printing, no
+//! rendering; every result is a plain value.
+//!
+//! | module | what | paper |
+//! |---|---|---|
+//! | [`numeric`] | orientation predicate, angle normalisation, named tolerances | — |
+//! | [`part`] | the part, renumbered to the paper's convention | Section II, Figure 6 |
+//! | [`region`] | exact regions as vertical-sided trapezoids | — |
+//! | [`diagram`] | labelled regions, boundaries, point location, margins | Figures 18, 23 |
+//! | [`push`] | one-plane pushing: bands, rotation boundaries, push-stability diagram | Section III, Figures 10-24 |
+//! | [`report`] | the documented JSON shapes | — |
+//!
+//! Conventions (the paper's): angles in degrees; `phi` is measured clockwise from `e1` to the
+//! plane, `delta` counter-clockwise from the plane to the push direction, `0 < delta < 180`;
+//! a clockwise turn of the part moves a move's point straight down in the diagram.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{part::Part, push::push_stability, report::query_push};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
+//! let diagram = push_stability(&tri);
+//! let q = query_push(&tri, &diagram, 230.0, 45.0);
+//! assert!(q.guaranteed);
+//! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(2)); // settles on e2
+//! ```
+
+pub mod diagram;
+pub mod numeric;
+pub mod part;
+pub mod push;
+pub mod region;
+pub mod report;

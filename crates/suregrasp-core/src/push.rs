@@ -1,0 +1,511 @@
+//! Pushing with one plane: the exact push-stability diagram (Section III, Figures 10-24).
+//!
+//! **Rotation in a vertex band.** While the plane touches vertex `V` (first-contact band
+//! `(xi_V, xi_{V-1})`, Figure 10), Mason's three rays vote about the COF (Figure 5). With
+//! `phi_c` the plane orientation whose normal points at the COF (Figure 11) and `beta_c` the
+//! clockwise angle of the ray from `V` to the COF (Figure 15), `phi_c = beta_c + 90` and the
+//! decision lines are `phi = phi_c + alpha` (R_l, Figure 13), `phi = phi_c - alpha` (R_r,
+//! Figure 14) and `phi = delta + beta_c` (R_p, Figure 16). The tally (Figure 17) is a majority
+//! of three, which is the median, so the part turns clockwise (down) exactly when
+//!
+//! ```text
+//! phi < T_V(delta) = clamp(delta + phi_c - 90, phi_c - alpha, phi_c + alpha)
+//! ```
+//!
+//! and counter-clockwise (up) above it: each band holds at most one (divergent) rotation
+//! boundary, horizontal then 45 degrees then horizontal, with bends at `delta = 90 -+ alpha`
+//! for every vertex. (`phi_c` is taken in the branch within 90 degrees of the band, where the
+//! votes' comparisons are linear: `|phi - phi_c| < 90` for every phi in the band.)
+//!
+//! **Stability and regions.** Edge `e_k` is stable at `delta` iff the flow just above `xi_k` is
+//! down and just below is up (Figure 18's convergent boundary). Since `T_V` is nondecreasing in
+//! delta, band `V` has a downward part iff `delta > d_down(V)` and an upward part iff
+//! `delta < d_up(V)`, so each edge is stable on one delta interval; its ends are the paper's
+//! dashed vertical boundaries (Figures 19-23). The edge-stability region of `e_k` at a delta
+//! runs from the first band below `xi_k` with a downward part to the first band above with an
+//! upward part, each boundary being `clamp(T_V, band)`. When no edge is stable at a delta, every
+//! band turns the same way and the part rolls forever there (Figure 24).
+//!
+//! **Algorithm.** A sweep over delta through the `<= 2n` events `d_down`, `d_up`, holding the
+//! bands with upward / downward parts and the stable edges in ordered sets: each event touches
+//! O(1) regions, found by neighbour queries, so the diagram costs O(n log n) for an n-gon and
+//! has O(n) trapezoids in total.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::part::Part;
+//! use suregrasp_core::push::push_stability;
+//! use suregrasp_core::diagram::{Label, Location};
+//! let (square, _) = Part::new("square", &[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, 0.25).unwrap();
+//! let d = push_stability(&square);
+//! assert_eq!(d.regions.len(), 4);
+//! // Pushed straight (delta = 90) with the plane 10 degrees off e1, the square settles on e1.
+//! match d.locate(90.0, 10.0) {
+//!     Location::Inside(r) => assert_eq!(d.regions[r].label, Label::Edge { edge: 0 }),
+//!     other => panic!("{other:?}"),
+//! }
+//! ```
+
+use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
+use crate::numeric::{cw_angle, norm360, ANGLE_TOL_DEG};
+use crate::part::Part;
+use crate::region::{Region, Trapezoid};
+use std::collections::BTreeSet;
+
+/// Where a band's flow changes, as a function of delta.
+#[derive(Copy, Clone, Debug, PartialEq)]
+enum Switch {
+    /// The property holds for every delta.
+    Always,
+    /// It holds for no delta.
+    Never,
+    /// It changes at this delta (for `has_down`: holds above it; for `has_up`: below it).
+    At(f64),
+}
+
+/// A vertex first-contact band in ascending phi order, with its rotation boundary.
+#[derive(Copy, Clone, Debug)]
+pub struct Band {
+    /// 0-based vertex index in the paper's numbering.
+    pub vertex: usize,
+    /// Bottom of the band (`xi` of the edge below; the lowest band starts at 0).
+    pub lo: f64,
+    /// Top of the band.
+    pub hi: f64,
+    /// Plane orientation whose normal points at the COF, in the band's branch.
+    pub phi_c: f64,
+    alpha: f64,
+    down: Switch,
+    up: Switch,
+}
+
+impl Band {
+    /// `T_V(delta)`: below it the part turns clockwise (phi decreases), above it
+    /// counter-clockwise.
+    pub fn t(&self, delta: f64) -> f64 {
+        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha, self.phi_c + self.alpha)
+    }
+    /// `T_V` clamped to the band: the flow boundary inside it.
+    pub fn c(&self, delta: f64) -> f64 {
+        self.t(delta).clamp(self.lo, self.hi)
+    }
+    fn has_down(&self, delta: f64) -> bool {
+        match self.down {
+            Switch::Always => true,
+            Switch::Never => false,
+            Switch::At(d) => delta > d,
+        }
+    }
+    fn has_up(&self, delta: f64) -> bool {
+        match self.up {
+            Switch::Always => true,
+            Switch::Never => false,
+            Switch::At(d) => delta < d,
+        }
+    }
+    /// Deltas where `c` bends, in `(0, 180)`.
+    fn bends(&self) -> impl Iterator<Item = f64> + '_ {
+        let mut v = vec![90.0 - self.alpha, 90.0 + self.alpha];
+        for s in [self.down, self.up] {
+            if let Switch::At(d) = s {
+                v.push(d);
+            }
+        }
+        v.into_iter().filter(|d| *d > 0.0 && *d < 180.0)
+    }
+}
+
+/// The vertex bands of `part`, in ascending phi from 0 (band 0 is `V_1`'s, `(0, xi_n)`).
+pub fn bands(part: &Part) -> Vec<Band> {
+    let n = part.len();
+    let alpha = part.alpha();
+    let e1 = sub(part.vertex(1), part.vertex(0));
+    (0..n)
+        .map(|b| {
+            let vertex = (n - b) % n;
+            let lo = if b == 0 { 0.0 } else { part.xi(vertex) };
+            let hi = if b == n - 1 {
+                360.0
+            } else {
+                part.xi((vertex + n - 1) % n)
+            };
+            let beta_c = cw_angle(e1, sub(part.cof(), part.vertex(vertex)));
+            let mid = 0.5 * (lo + hi);
+            let phi_c = mid + crate::numeric::norm180(beta_c + 90.0 - mid);
+            let down = if phi_c - alpha > lo {
+                Switch::Always
+            } else if phi_c + alpha <= lo {
+                Switch::Never
+            } else {
+                Switch::At(lo - phi_c + 90.0)
+            };
+            let up = if phi_c + alpha < hi {
+                Switch::Always
+            } else if phi_c - alpha >= hi {
+                Switch::Never
+            } else {
+                Switch::At(hi - phi_c + 90.0)
+            };
+            Band {
+                vertex,
+                lo,
+                hi,
+                phi_c,
+                alpha,
+                down,
+                up,
+            }
+        })
+        .collect()
+}
+
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+/// One side of a region over a piece of delta: `c` of `band`, plus `shift` (0 or +-360).
+#[derive(Copy, Clone, Debug, PartialEq)]
+struct Side {
+    band: usize,
+    shift: f64,
+}
+
+#[derive(Clone, Debug)]
+struct Piece {
+    d0: f64,
+    d1: f64,
+    lower: Side,
+    upper: Side,
+}
+
+struct Sweep<'a> {
+    bands: &'a [Band],
+    up: BTreeSet<usize>,
+    down: BTreeSet<usize>,
+    /// Edge positions (edge position `b` is the bottom edge of band `b`) that are stable.
+    stable: BTreeSet<usize>,
+}
+
+impl Sweep<'_> {
+    fn n(&self) -> usize {
+        self.bands.len()
+    }
+    fn is_stable(&self, e: usize) -> bool {
+        self.down.contains(&e) && self.up.contains(&((e + self.n() - 1) % self.n()))
+    }
+    /// First band at or above edge position `e` with an upward part.
+    fn upper(&self, e: usize) -> Side {
+        match self.up.range(e..).next() {
+            Some(&band) => Side { band, shift: 0.0 },
+            None => Side {
+                band: *self.up.iter().next().expect("a stable edge has an up band"),
+                shift: 360.0,
+            },
+        }
+    }
+    /// First band below edge position `e` with a downward part.
+    fn lower(&self, e: usize) -> Side {
+        match self.down.range(..e).next_back() {
+            Some(&band) => Side { band, shift: 0.0 },
+            None => Side {
+                band: *self
+                    .down
+                    .iter()
+                    .next_back()
+                    .expect("a stable edge has a down band"),
+                shift: -360.0,
+            },
+        }
+    }
+    fn stable_at_or_below(&self, b: usize) -> Option<usize> {
+        self.stable
+            .range(..=b)
+            .next_back()
+            .or_else(|| self.stable.iter().next_back())
+            .copied()
+    }
+    fn stable_above(&self, b: usize) -> Option<usize> {
+        self.stable
+            .range(b + 1..)
+            .next()
+            .or_else(|| self.stable.iter().next())
+            .copied()
+    }
+}
+
+/// The push-stability diagram of `part` (Figure 23), exact.
+///
+/// Regions are labelled [`Label::Edge`] (the edge that ends flat against the plane) or
+/// [`Label::Rolls`] (no edge is stable at that delta: Figure 24).
+pub fn push_stability(part: &Part) -> Diagram {
+    let bands = bands(part);
+    let n = bands.len();
+    let mut sweep = Sweep {
+        bands: &bands,
+        up: BTreeSet::new(),
+        down: BTreeSet::new(),
+        stable: BTreeSet::new(),
+    };
+    // State just after delta = 0: every switch lies in [90 - alpha, 90 + alpha] inside (0, 180).
+    for (b, band) in bands.iter().enumerate() {
+        if band.has_up(0.0) {
+            sweep.up.insert(b);
+        }
+        if band.has_down(0.0) {
+            sweep.down.insert(b);
+        }
+    }
+    for e in 0..n {
+        if sweep.is_stable(e) {
+            sweep.stable.insert(e);
+        }
+    }
+    // Events: (delta, band, is_down_switch).
+    let mut events: Vec<(f64, usize, bool)> = Vec::new();
+    for (b, band) in bands.iter().enumerate() {
+        if let Switch::At(d) = band.down {
+            events.push((d, b, true));
+        }
+        if let Switch::At(d) = band.up {
+            events.push((d, b, false));
+        }
+    }
+    events.sort_by(|a, b| a.0.total_cmp(&b.0));
+
+    // Open regions by edge position: their pieces so far.
+    let mut open: std::collections::HashMap<usize, Vec<Piece>> = Default::default();
+    let mut done: Vec<(usize, Vec<Piece>)> = Vec::new();
+    for &e in &sweep.stable {
+        open.insert(
+            e,
+            vec![Piece {
+                d0: 0.0,
+                d1: f64::NAN,
+                lower: sweep.lower(e),
+                upper: sweep.upper(e),
+            }],
+        );
+    }
+    let mut rolling: Vec<(f64, f64)> = Vec::new();
+    let mut roll_start = if sweep.stable.is_empty() {
+        Some(0.0)
+    } else {
+        None
+    };
+
+    let mut i = 0;
+    while i < events.len() {
+        // Batch the events at (numerically) the same delta: ties are ordinary (Section III's
+        // triangle has T lines meeting edge lines exactly at shared deltas).
+        let d = events[i].0;
+        let mut j = i;
+        while j < events.len() && events[j].0 - d <= ANGLE_TOL_DEG {
+            j += 1;
+        }
+        let batch = &events[i..j];
+        i = j;
+        let mut touched: BTreeSet<usize> = BTreeSet::new();
+        let near = |s: &Sweep, b: usize, t: &mut BTreeSet<usize>| {
+            t.insert(b);
+            t.insert((b + 1) % n);
+            t.extend(s.stable_at_or_below(b));
+            t.extend(s.stable_above(b));
+        };
+        for &(_, b, _) in batch {
+            near(&sweep, b, &mut touched);
+        }
+        for &(_, b, is_down) in batch {
+            if is_down {
+                sweep.down.insert(b);
+            } else {
+                sweep.up.remove(&b);
+            }
+        }
+        for &(_, b, _) in batch {
+            for e in [b, (b + 1) % n] {
+                if sweep.is_stable(e) {
+                    sweep.stable.insert(e);
+                } else {
+                    sweep.stable.remove(&e);
+                }
+            }
+        }
+        for &(_, b, _) in batch {
+            near(&sweep, b, &mut touched);
+        }
+        for e in touched {
+            let now = sweep.stable.contains(&e);
+            match (open.get_mut(&e), now) {
+                (Some(pieces), true) => {
+                    let (lower, upper) = (sweep.lower(e), sweep.upper(e));
+                    let last = pieces.last_mut().expect("open regions have a piece");
+                    if last.lower != lower || last.upper != upper {
+                        last.d1 = d;
+                        pieces.push(Piece {
+                            d0: d,
+                            d1: f64::NAN,
+                            lower,
+                            upper,
+                        });
+                    }
+                }
+                (Some(_), false) => {
+                    let mut pieces = open.remove(&e).expect("checked");
+                    pieces.last_mut().expect("non-empty").d1 = d;
+                    done.push((e, pieces));
+                }
+                (None, true) => {
+                    open.insert(
+                        e,
+                        vec![Piece {
+                            d0: d,
+                            d1: f64::NAN,
+                            lower: sweep.lower(e),
+                            upper: sweep.upper(e),
+                        }],
+                    );
+                }
+                (None, false) => {}
+            }
+        }
+        match (roll_start, sweep.stable.is_empty()) {
+            (None, true) => roll_start = Some(d),
+            (Some(s), false) => {
+                rolling.push((s, d));
+                roll_start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = roll_start {
+        rolling.push((s, 180.0));
+    }
+    for (e, mut pieces) in open {
+        pieces.last_mut().expect("non-empty").d1 = 180.0;
+        done.push((e, pieces));
+    }
+    // Stable output order: by edge index.
+    let edge_of = |e: usize| (n - e) % n;
+    done.sort_by_key(|(e, _)| edge_of(*e));
+
+    let mut regions = Vec::new();
+    let mut boundaries = Vec::new();
+    for (e, pieces) in &done {
+        let edge = edge_of(*e);
+        let xi = if *e == 0 { 0.0 } else { bands[*e].lo };
+        let mut traps = Vec::new();
+        for p in pieces {
+            if p.d1 - p.d0 <= ANGLE_TOL_DEG {
+                continue;
+            }
+            let (lb, ub) = (&bands[p.lower.band], &bands[p.upper.band]);
+            let mut cuts: Vec<f64> = vec![p.d0, p.d1];
+            cuts.extend(
+                lb.bends()
+                    .chain(ub.bends())
+                    .filter(|&x| x > p.d0 && x < p.d1),
+            );
+            cuts.sort_by(f64::total_cmp);
+            cuts.dedup_by(|a, b| (*a - *b).abs() <= ANGLE_TOL_DEG);
+            for w in cuts.windows(2) {
+                let t = Trapezoid {
+                    d0: w[0],
+                    d1: w[1],
+                    lo0: lb.c(w[0]) + p.lower.shift,
+                    lo1: lb.c(w[1]) + p.lower.shift,
+                    hi0: ub.c(w[0]) + p.upper.shift,
+                    hi1: ub.c(w[1]) + p.upper.shift,
+                };
+                boundaries.push(Boundary::wrapped(
+                    BoundaryKind::Divergent,
+                    [t.d0, t.hi0],
+                    [t.d1, t.hi1],
+                ));
+                traps.push(t);
+            }
+        }
+        if traps.is_empty() {
+            continue;
+        }
+        let (first, last) = (traps[0], traps[traps.len() - 1]);
+        boundaries.push(Boundary::wrapped(
+            BoundaryKind::Convergent,
+            [first.d0, xi],
+            [last.d1, xi],
+        ));
+        if first.d0 > 0.0 {
+            boundaries.push(Boundary::wrapped(
+                BoundaryKind::Partial,
+                [first.d0, first.lo0],
+                [first.d0, first.hi0],
+            ));
+        }
+        if last.d1 < 180.0 {
+            boundaries.push(Boundary::wrapped(
+                BoundaryKind::Partial,
+                [last.d1, last.lo1],
+                [last.d1, last.hi1],
+            ));
+        }
+        regions.push(LabelledRegion {
+            label: Label::Edge { edge },
+            final_phi: norm360(part.xi(edge)),
+            region: Region::new(traps),
+        });
+    }
+    let boundaries = boundaries.into_iter().flatten().collect();
+    rolling.retain(|(a, b)| b - a > ANGLE_TOL_DEG);
+    if !rolling.is_empty() {
+        regions.push(LabelledRegion {
+            label: Label::Rolls,
+            final_phi: f64::NAN,
+            region: Region::periodic_strips(&rolling),
+        });
+    }
+    Diagram {
+        kind: DiagramKind::PushStability,
+        alpha: part.alpha(),
+        regions,
+        boundaries,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn part(pts: &[[f64; 2]], cof: Option<[f64; 2]>, mu: f64) -> Part {
+        Part::new("t", pts, cof, mu).unwrap().0
+    }
+
+    #[test]
+    fn bands_tile_the_circle() {
+        let p = part(
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        );
+        let b = bands(&p);
+        assert_eq!(b[0].lo, 0.0);
+        assert_eq!(b[2].hi, 360.0);
+        for w in b.windows(2) {
+            assert_eq!(w[0].hi, w[1].lo);
+        }
+        for band in &b {
+            assert!((band.phi_c - 0.5 * (band.lo + band.hi)).abs() < 180.0);
+        }
+    }
+
+    #[test]
+    fn areas_partition_the_pushing_space() {
+        let p = part(
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        );
+        let d = push_stability(&p);
+        let total: f64 = d.regions.iter().map(|r| r.region.area()).sum();
+        assert!((total - 180.0 * 360.0).abs() < 1e-6, "{total}");
+    }
+}

@@ -1,0 +1,427 @@
+//! Exact regions of the (delta, phi) plane, as lists of vertical-sided trapezoids.
+//!
+//! Every boundary in the paper's diagrams is a line of slope 0 or 1 or a vertical line
+//! (Section III; Figures 23, 44-46), so a region is exactly a union of trapezoids whose left and
+//! right sides are vertical and whose bottom and top are straight segments. We store a region as
+//! such a list, cut only where its own boundary bends (a region of the push-stability diagram
+//! has O(its boundary size) trapezoids, so a whole diagram has O(n)).
+//!
+//! Why this representation: intersecting two diagrams (the squeeze-grasp diagram) is a merge of
+//! sorted delta breakpoints followed by per-strip interval intersection; eroding by an
+//! uncertainty rectangle reduces, strip by strip, to min/max of linear functions; point location
+//! is a binary search on delta. All are exact up to floating-point rounding of the lines'
+//! intersection points; nothing is sampled or rasterised.
+//!
+//! phi values inside a region are *unwrapped*: a region around `phi = 0` may have `phi < 0` or
+//! `phi > 360`, so that its outline has no artificial cut at the seam. [`Region::polygons`]
+//! wraps it into `[0, 360]` for output.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::region::{Region, Trapezoid};
+//! let r = Region::new(vec![Trapezoid { d0: 0.0, d1: 10.0, lo0: 0.0, lo1: 10.0, hi0: 20.0, hi1: 20.0 }]);
+//! assert_eq!(r.area(), 150.0);
+//! assert!(r.contains(5.0, 10.0));
+//! assert!(!r.contains(5.0, 2.0));
+//! assert!((r.margin(2.0, 10.0) - 2.0).abs() < 1e-12); // 2 degrees from the left side
+//! ```
+
+use crate::numeric::ANGLE_TOL_DEG;
+use serde::Serialize;
+
+/// A trapezoid `{d0 <= delta <= d1, lo(delta) <= phi <= hi(delta)}` with `lo`, `hi` linear.
+#[derive(Copy, Clone, Debug, PartialEq, Serialize)]
+pub struct Trapezoid {
+    /// Left side (delta, degrees).
+    pub d0: f64,
+    /// Right side.
+    pub d1: f64,
+    /// Bottom at `d0`.
+    pub lo0: f64,
+    /// Bottom at `d1`.
+    pub lo1: f64,
+    /// Top at `d0`.
+    pub hi0: f64,
+    /// Top at `d1`.
+    pub hi1: f64,
+}
+
+impl Trapezoid {
+    /// Area in square degrees.
+    pub fn area(&self) -> f64 {
+        0.5 * (self.d1 - self.d0) * ((self.hi0 - self.lo0) + (self.hi1 - self.lo1))
+    }
+    fn at(a: f64, b: f64, d0: f64, d1: f64, d: f64) -> f64 {
+        if d1 == d0 {
+            a
+        } else {
+            a + (b - a) * (d - d0) / (d1 - d0)
+        }
+    }
+    /// Bottom at `delta`.
+    pub fn lo(&self, d: f64) -> f64 {
+        Self::at(self.lo0, self.lo1, self.d0, self.d1, d)
+    }
+    /// Top at `delta`.
+    pub fn hi(&self, d: f64) -> f64 {
+        Self::at(self.hi0, self.hi1, self.d0, self.d1, d)
+    }
+    /// The part of this trapezoid with `a <= phi <= b`, as trapezoids.
+    pub fn clip_phi(&self, a: f64, b: f64) -> Vec<Trapezoid> {
+        // Cut at every delta where lo or hi crosses a or b; between cuts each clipped side is
+        // linear.
+        let mut cuts = vec![self.d0, self.d1];
+        for (v0, v1) in [(self.lo0, self.lo1), (self.hi0, self.hi1)] {
+            for c in [a, b] {
+                if (v0 - c) * (v1 - c) < 0.0 {
+                    cuts.push(self.d0 + (c - v0) / (v1 - v0) * (self.d1 - self.d0));
+                }
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        let mut out = Vec::new();
+        for w in cuts.windows(2) {
+            let (x0, x1) = (w[0], w[1]);
+            if x1 - x0 <= ANGLE_TOL_DEG {
+                continue;
+            }
+            let lo0 = self.lo(x0).max(a);
+            let lo1 = self.lo(x1).max(a);
+            let hi0 = self.hi(x0).min(b);
+            let hi1 = self.hi(x1).min(b);
+            if hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG {
+                if hi0 >= lo0 - ANGLE_TOL_DEG && hi1 >= lo1 - ANGLE_TOL_DEG {
+                    out.push(Trapezoid {
+                        d0: x0,
+                        d1: x1,
+                        lo0,
+                        lo1,
+                        hi0: hi0.max(lo0),
+                        hi1: hi1.max(lo1),
+                    });
+                }
+            }
+        }
+        out
+    }
+    fn shifted(&self, s: f64) -> Trapezoid {
+        Trapezoid {
+            lo0: self.lo0 + s,
+            lo1: self.lo1 + s,
+            hi0: self.hi0 + s,
+            hi1: self.hi1 + s,
+            ..*self
+        }
+    }
+}
+
+/// A segment of a region's outline, `(delta, phi)` end points.
+pub type Segment = ([f64; 2], [f64; 2]);
+
+/// A region: trapezoids sorted by delta, with disjoint interiors.
+///
+/// A *periodic* region covers whole vertical lines (all of phi): only its vertical sides are
+/// boundaries (the part rolls for every phi at those deltas).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Region {
+    traps: Vec<Trapezoid>,
+    periodic: bool,
+}
+
+impl Region {
+    /// A region from trapezoids (sorted here by their left side).
+    pub fn new(mut traps: Vec<Trapezoid>) -> Region {
+        traps.sort_by(|a, b| a.d0.total_cmp(&b.d0));
+        Region {
+            traps,
+            periodic: false,
+        }
+    }
+    /// A region made of whole vertical strips `[d0, d1] x [0, 360)`.
+    pub fn periodic_strips(strips: &[(f64, f64)]) -> Region {
+        let traps = strips
+            .iter()
+            .map(|&(d0, d1)| Trapezoid {
+                d0,
+                d1,
+                lo0: 0.0,
+                lo1: 0.0,
+                hi0: 360.0,
+                hi1: 360.0,
+            })
+            .collect();
+        Region {
+            traps,
+            periodic: true,
+        }
+    }
+    /// The trapezoids, sorted by delta.
+    pub fn trapezoids(&self) -> &[Trapezoid] {
+        &self.traps
+    }
+    /// `true` for a region of whole vertical strips.
+    pub fn is_periodic(&self) -> bool {
+        self.periodic
+    }
+    /// `true` when the region is empty.
+    pub fn is_empty(&self) -> bool {
+        self.traps.is_empty()
+    }
+    /// Area in square degrees.
+    pub fn area(&self) -> f64 {
+        self.traps.iter().map(Trapezoid::area).sum()
+    }
+
+    fn trap_at(&self, delta: f64, phi: f64) -> Option<&Trapezoid> {
+        // Trapezoids sorted by d0; several may share a delta (after clipping), so scan the few
+        // whose span contains delta.
+        let start = self.traps.partition_point(|t| t.d1 < delta);
+        self.traps[start..]
+            .iter()
+            .take_while(|t| t.d0 <= delta)
+            .find(|t| {
+                let candidates = [phi, phi - 360.0, phi + 360.0, phi - 720.0, phi + 720.0];
+                candidates
+                    .iter()
+                    .any(|&p| t.lo(delta) <= p && p <= t.hi(delta))
+            })
+    }
+
+    /// `true` when `(delta, phi)` lies in the region, at least [`ANGLE_TOL_DEG`] from its
+    /// outline (phi taken mod 360).
+    pub fn contains(&self, delta: f64, phi: f64) -> bool {
+        self.trap_at(delta, phi).is_some() && self.margin(delta, phi) > ANGLE_TOL_DEG
+    }
+
+    /// The outline: every segment that separates the region from its outside (unwrapped phi).
+    pub fn outline(&self) -> Vec<Segment> {
+        let mut segs = Vec::new();
+        let t = &self.traps;
+        for (i, tr) in t.iter().enumerate() {
+            if !self.periodic {
+                segs.push(([tr.d0, tr.lo0], [tr.d1, tr.lo1]));
+                segs.push(([tr.d0, tr.hi0], [tr.d1, tr.hi1]));
+            }
+            // Left side: the part not covered by a trapezoid ending here.
+            let left: Vec<(f64, f64)> = t
+                .iter()
+                .filter(|p| (p.d1 - tr.d0).abs() <= ANGLE_TOL_DEG)
+                .map(|p| (p.lo1, p.hi1))
+                .collect();
+            for (a, b) in interval_difference((tr.lo0, tr.hi0), &left) {
+                segs.push(([tr.d0, a], [tr.d0, b]));
+            }
+            let right: Vec<(f64, f64)> = t[i + 1..]
+                .iter()
+                .chain(t[..i].iter())
+                .filter(|p| (p.d0 - tr.d1).abs() <= ANGLE_TOL_DEG)
+                .map(|p| (p.lo0, p.hi0))
+                .collect();
+            for (a, b) in interval_difference((tr.lo1, tr.hi1), &right) {
+                segs.push(([tr.d1, a], [tr.d1, b]));
+            }
+        }
+        segs.retain(|(a, b)| (a[0] - b[0]).abs() + (a[1] - b[1]).abs() > ANGLE_TOL_DEG);
+        segs
+    }
+
+    /// Max-norm distance (degrees) from `(delta, phi)` to the region's outline: the half-side
+    /// of the largest axis-aligned square centred there that stays inside, when the point is
+    /// inside. `phi` is compared in every branch (mod 360).
+    pub fn margin(&self, delta: f64, phi: f64) -> f64 {
+        let segs = self.outline();
+        let mut best = f64::INFINITY;
+        for (a, b) in &segs {
+            for m in [-720.0, -360.0, 0.0, 360.0, 720.0] {
+                best = best.min(linf_to_segment([delta, phi + m], *a, *b));
+            }
+        }
+        best
+    }
+
+    /// The region wrapped into `phi` in `[0, 360]`, as simple polygons (counter-clockwise,
+    /// `[delta, phi]` points, not closed).
+    pub fn polygons(&self) -> Vec<Vec<[f64; 2]>> {
+        let mut out = Vec::new();
+        for m in [-720.0, -360.0, 0.0, 360.0, 720.0] {
+            let mut pieces: Vec<Trapezoid> = self
+                .traps
+                .iter()
+                .flat_map(|t| t.clip_phi(m, m + 360.0))
+                .map(|t| t.shifted(-m))
+                .collect();
+            pieces.sort_by(|a, b| a.d0.total_cmp(&b.d0));
+            let mut run: Vec<Trapezoid> = Vec::new();
+            for p in pieces {
+                if let Some(last) = run.last() {
+                    let touching = (last.d1 - p.d0).abs() <= ANGLE_TOL_DEG
+                        && last.lo1.max(p.lo0) < last.hi1.min(p.hi0);
+                    if !touching {
+                        out.push(outline_of_run(&run));
+                        run.clear();
+                    }
+                }
+                run.push(p);
+            }
+            if !run.is_empty() {
+                out.push(outline_of_run(&run));
+            }
+        }
+        out
+    }
+}
+
+/// The counter-clockwise outline of delta-contiguous, overlapping trapezoids.
+fn outline_of_run(run: &[Trapezoid]) -> Vec<[f64; 2]> {
+    let mut pts: Vec<[f64; 2]> = Vec::new();
+    let mut push = |p: [f64; 2]| {
+        if pts.last().is_none_or(|q: &[f64; 2]| {
+            (q[0] - p[0]).abs() > ANGLE_TOL_DEG || (q[1] - p[1]).abs() > ANGLE_TOL_DEG
+        }) {
+            pts.push(p);
+        }
+    };
+    for t in run {
+        push([t.d0, t.lo0]);
+        push([t.d1, t.lo1]);
+    }
+    for t in run.iter().rev() {
+        push([t.d1, t.hi1]);
+        push([t.d0, t.hi0]);
+    }
+    if pts.len() > 1 {
+        let (f, l) = (pts[0], pts[pts.len() - 1]);
+        if (f[0] - l[0]).abs() <= ANGLE_TOL_DEG && (f[1] - l[1]).abs() <= ANGLE_TOL_DEG {
+            pts.pop();
+        }
+    }
+    // Drop points in the middle of straight runs (trapezoid cuts that do not bend the outline).
+    let mut out: Vec<[f64; 2]> = Vec::with_capacity(pts.len());
+    let n = pts.len();
+    for i in 0..n {
+        let (a, b, c) = (pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n]);
+        let cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+        if n <= 3 || cross.abs() > ANGLE_TOL_DEG * ANGLE_TOL_DEG {
+            out.push(b);
+        }
+    }
+    out
+}
+
+/// `(a, b)` minus the union of `cover`, as intervals.
+fn interval_difference(iv: (f64, f64), cover: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut cov: Vec<(f64, f64)> = cover.to_vec();
+    cov.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out = Vec::new();
+    let mut cur = iv.0;
+    for (a, b) in cov {
+        if a > cur {
+            out.push((cur, a.min(iv.1)));
+        }
+        cur = cur.max(b);
+        if cur >= iv.1 {
+            break;
+        }
+    }
+    if cur < iv.1 {
+        out.push((cur, iv.1));
+    }
+    out.retain(|(a, b)| b - a > ANGLE_TOL_DEG);
+    out
+}
+
+/// Max-norm distance from point `p` to segment `a b`, exactly: the distance along the segment
+/// is convex and piecewise linear, so its minimum is at an end or at a kink (one coordinate
+/// difference zero, or the two equal in size).
+pub fn linf_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (ex, ey) = (a[0] - p[0], a[1] - p[1]);
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let f = |t: f64| (ex + t * dx).abs().max((ey + t * dy).abs());
+    let mut best = f(0.0).min(f(1.0));
+    let mut try_t = |num: f64, den: f64| {
+        if den != 0.0 {
+            let t = num / den;
+            if (0.0..=1.0).contains(&t) {
+                best = best.min(f(t));
+            }
+        }
+    };
+    try_t(-ex, dx);
+    try_t(-ey, dy);
+    try_t(-(ex - ey), dx - dy);
+    try_t(-(ex + ey), dx + dy);
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linf_distance_cases() {
+        assert_eq!(linf_to_segment([0.0, 0.0], [1.0, -5.0], [1.0, 5.0]), 1.0);
+        assert_eq!(linf_to_segment([0.0, 0.0], [2.0, 2.0], [3.0, 3.0]), 2.0);
+        // Diagonal segment: nearest max-norm point where |dx| = |dy|.
+        let d = linf_to_segment([0.0, 0.0], [-1.0, 3.0], [3.0, -1.0]);
+        assert!((d - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn outline_skips_shared_sides_and_keeps_jumps() {
+        let r = Region::new(vec![
+            Trapezoid {
+                d0: 0.0,
+                d1: 1.0,
+                lo0: 0.0,
+                lo1: 0.0,
+                hi0: 1.0,
+                hi1: 1.0,
+            },
+            Trapezoid {
+                d0: 1.0,
+                d1: 2.0,
+                lo0: 0.0,
+                lo1: 0.0,
+                hi0: 3.0,
+                hi1: 3.0,
+            },
+        ]);
+        let verticals: Vec<_> = r
+            .outline()
+            .into_iter()
+            .filter(|(a, b)| a[0] == b[0])
+            .collect();
+        // left side, the jump from 1 to 3 at delta 1, right side
+        assert_eq!(verticals.len(), 3);
+        assert!(verticals.contains(&([1.0, 1.0], [1.0, 3.0])));
+        assert_eq!(r.polygons().len(), 1);
+        assert_eq!(r.polygons()[0].len(), 6);
+    }
+
+    #[test]
+    fn polygons_wrap_across_the_seam() {
+        let r = Region::new(vec![Trapezoid {
+            d0: 0.0,
+            d1: 10.0,
+            lo0: -10.0,
+            lo1: -10.0,
+            hi0: 10.0,
+            hi1: 10.0,
+        }]);
+        let polys = r.polygons();
+        assert_eq!(polys.len(), 2);
+        let area: f64 = polys.iter().map(|p| shoelace(p)).sum();
+        assert!((area - r.area()).abs() < 1e-9);
+        assert!(r.contains(5.0, 355.0));
+        assert!((r.margin(5.0, 355.0) - 5.0).abs() < 1e-12);
+    }
+
+    fn shoelace(p: &[[f64; 2]]) -> f64 {
+        let n = p.len();
+        (0..n)
+            .map(|i| p[i][0] * p[(i + 1) % n][1] - p[(i + 1) % n][0] * p[i][1])
+            .sum::<f64>()
+            / 2.0
+    }
+}

@@ -1,0 +1,248 @@
+//! The stable, documented JSON shapes of suregrasp's output (schema `suregrasp/1`).
+//!
+//! Everything a user reads carries the paper's 1-based labels (`e1`, `V1`) and the user's own
+//! input vertex indices. The shapes are documented in the README ("JSON output"); a change to
+//! them is a change of the schema version.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::{part::Part, push::push_stability, report::{DiagramReport, query_push}};
+//! let (p, _) = Part::new("sq", &[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, 0.25).unwrap();
+//! let d = push_stability(&p);
+//! let json = serde_json::to_value(DiagramReport::new(&p, &d)).unwrap();
+//! assert_eq!(json["kind"], "push-stability");
+//! let q = query_push(&p, &d, 10.0, 90.0);
+//! assert!(q.guaranteed);
+//! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(1));
+//! ```
+
+use crate::diagram::{Boundary, Diagram, Label, Location};
+use crate::part::Part;
+use serde::Serialize;
+
+/// Schema tag written into every JSON document.
+pub const SCHEMA: &str = "suregrasp/1";
+
+/// A feature of the part: an edge or a vertex, with paper label and input indices.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum FeatureRef {
+    /// Edge `e_k` (1-based) between input vertices `input[0]` and `input[1]`.
+    Edge {
+        /// 1-based edge label.
+        edge: usize,
+        /// Input indices of `V_k` and `V_{k+1}`.
+        input: [usize; 2],
+    },
+    /// Vertex `V_k` (1-based) at input index `input`.
+    Vertex {
+        /// 1-based vertex label.
+        vertex: usize,
+        /// Input index.
+        input: usize,
+    },
+}
+
+impl FeatureRef {
+    /// The edge's feature from a 0-based edge index.
+    pub fn edge_of(part: &Part, edge: usize) -> FeatureRef {
+        FeatureRef::Edge {
+            edge: Part::edge_label(edge),
+            input: part.edge_input(edge),
+        }
+    }
+    /// The 1-based edge label, if an edge.
+    pub fn edge(&self) -> Option<usize> {
+        match self {
+            FeatureRef::Edge { edge, .. } => Some(*edge),
+            FeatureRef::Vertex { .. } => None,
+        }
+    }
+}
+
+/// An edge of the renumbered part.
+#[derive(Clone, Debug, Serialize)]
+pub struct EdgeReport {
+    /// 1-based label.
+    pub edge: usize,
+    /// Input indices of its ends (`V_k`, `V_{k+1}`).
+    pub input: [usize; 2],
+    /// Edge-angle xi, degrees.
+    pub xi: f64,
+    /// Length, input units.
+    pub length: f64,
+}
+
+/// The renumbered part.
+#[derive(Clone, Debug, Serialize)]
+pub struct PartReport {
+    /// Name from the part file.
+    pub name: String,
+    /// Vertices in the paper's order (`vertices[0]` is `V1`), input units.
+    pub vertices: Vec<[f64; 2]>,
+    /// Input index of each vertex, same order.
+    pub input_index: Vec<usize>,
+    /// Edges `e1..en`.
+    pub edges: Vec<EdgeReport>,
+    /// Centre of friction.
+    pub cof: [f64; 2],
+    /// Finger-part friction coefficient.
+    pub mu: f64,
+    /// Friction angle atan(mu), degrees.
+    pub alpha_deg: f64,
+}
+
+impl PartReport {
+    /// Describe `part`.
+    pub fn new(part: &Part) -> PartReport {
+        PartReport {
+            name: part.name().to_string(),
+            vertices: part.vertices().to_vec(),
+            input_index: part.input_indices().to_vec(),
+            edges: (0..part.len())
+                .map(|k| EdgeReport {
+                    edge: Part::edge_label(k),
+                    input: part.edge_input(k),
+                    xi: part.xi(k),
+                    length: part.edge_length(k),
+                })
+                .collect(),
+            cof: part.cof(),
+            mu: part.mu(),
+            alpha_deg: part.alpha(),
+        }
+    }
+}
+
+/// A region's label in JSON: `{"edge":k,"input":[i,j]}` or `{"rolls":true}`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum LabelReport {
+    /// Settles on a feature.
+    Feature(FeatureRef),
+    /// Rolls forever.
+    Rolls {
+        /// Always true.
+        rolls: bool,
+    },
+}
+
+impl LabelReport {
+    /// The JSON label of `label`.
+    pub fn new(part: &Part, label: Label) -> LabelReport {
+        match label {
+            Label::Edge { edge } => LabelReport::Feature(FeatureRef::edge_of(part, edge)),
+            Label::Rolls => LabelReport::Rolls { rolls: true },
+        }
+    }
+}
+
+/// One region in JSON.
+#[derive(Clone, Debug, Serialize)]
+pub struct RegionReport {
+    /// Outcome.
+    pub label: LabelReport,
+    /// Final phi (degrees), absent when the part rolls.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_phi: Option<f64>,
+    /// Area, square degrees.
+    pub area_deg2: f64,
+    /// Outline polygons, `[delta, phi]` points, counter-clockwise, phi in `[0, 360]`.
+    pub polygons: Vec<Vec<[f64; 2]>>,
+}
+
+/// A diagram in JSON.
+#[derive(Clone, Debug, Serialize)]
+pub struct DiagramReport {
+    /// Schema tag, [`SCHEMA`].
+    pub schema: &'static str,
+    /// Diagram kind, e.g. `push-stability`.
+    pub kind: &'static str,
+    /// The renumbered part.
+    pub part: PartReport,
+    /// Regions.
+    pub regions: Vec<RegionReport>,
+    /// Boundary segments to draw.
+    pub boundaries: Vec<Boundary>,
+}
+
+impl DiagramReport {
+    /// Describe `diagram` of `part`.
+    pub fn new(part: &Part, diagram: &Diagram) -> DiagramReport {
+        DiagramReport {
+            schema: SCHEMA,
+            kind: diagram.kind.name(),
+            part: PartReport::new(part),
+            regions: diagram
+                .regions
+                .iter()
+                .map(|r| RegionReport {
+                    label: LabelReport::new(part, r.label),
+                    final_phi: r.final_phi.is_finite().then_some(r.final_phi),
+                    area_deg2: r.region.area(),
+                    polygons: r.region.polygons(),
+                })
+                .collect(),
+            boundaries: diagram.boundaries.clone(),
+        }
+    }
+}
+
+/// The outcome of a guaranteed move.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OutcomeReport {
+    /// Orientation phi at the end (degrees).
+    pub final_phi: f64,
+    /// Feature flat against plane #1.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plane1: Option<FeatureRef>,
+}
+
+/// The answer to "what happens if I move like this?".
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct QueryReport {
+    /// `push`.
+    pub motion: &'static str,
+    /// Plane orientation, degrees.
+    pub phi: f64,
+    /// Motion direction, degrees.
+    pub delta: f64,
+    /// The outcome is certain (false on a boundary or for an invalid delta).
+    pub guaranteed: bool,
+    /// The part never settles (then `guaranteed` is true and `outcome` absent).
+    pub rolls: bool,
+    /// What the move achieves, when guaranteed and settling.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outcome: Option<OutcomeReport>,
+    /// Max-norm distance (degrees) in (delta, phi) to the nearest boundary of the move's region.
+    pub margin_deg: f64,
+}
+
+/// Answer a push query on a computed push-stability diagram.
+pub fn query_push(part: &Part, diagram: &Diagram, phi: f64, delta: f64) -> QueryReport {
+    let mut q = QueryReport {
+        motion: "push",
+        phi,
+        delta,
+        guaranteed: false,
+        rolls: false,
+        outcome: None,
+        margin_deg: 0.0,
+    };
+    if let Location::Inside(i) = diagram.locate(delta, phi) {
+        let r = &diagram.regions[i];
+        q.guaranteed = true;
+        q.margin_deg = diagram.margin(delta, phi);
+        match r.label {
+            Label::Rolls => q.rolls = true,
+            Label::Edge { edge } => {
+                q.outcome = Some(OutcomeReport {
+                    final_phi: r.final_phi,
+                    plane1: Some(FeatureRef::edge_of(part, edge)),
+                })
+            }
+        }
+    }
+    q
+}
