@@ -1,1 +1,145 @@
-fn main() {}
+//! `suregrasp`: the command-line tool of the exact planner for sensorless grasping after
+//! Brost 1985. See `USAGE.md` beside this crate's `Cargo.toml` for the user documentation.
+//!
+//! Exit codes: 0 success; 1 failure while writing output (or some items of a batch failed);
+//! 2 bad input (a part file, a command-line value, or a usage error reported by clap).
+
+mod commands;
+mod examples;
+mod output;
+mod partfile;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// A problem with the user's input: reported as one message, exit code 2.
+#[derive(Debug)]
+pub struct BadInput(pub String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// Exact planner for sensorless robot grasping (after Brost 1985).
+///
+/// Angles are in degrees: phi is measured clockwise from the part's edge e1 to the plane, delta
+/// counter-clockwise from the plane to the push direction (0 < delta < 180).
+#[derive(Parser, Debug)]
+#[command(name = "suregrasp", version, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Compute a diagram of a part; write it as SVG and/or JSON, or print a summary.
+    Diagram(DiagramArgs),
+    /// Tell what one motion does to a part (one line of JSON).
+    Query(QueryArgs),
+    /// Write the diagrams of every built-in example part into a directory.
+    Demo(DemoArgs),
+    /// List the built-in example parts, or copy their files out.
+    Parts(PartsArgs),
+}
+
+/// Which diagram to compute.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DiagramKindArg {
+    /// One plane pushing the part (Brost's Figure 23).
+    PushStability,
+}
+
+/// Which motion a query asks about.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Motion {
+    /// One plane pushing the part.
+    Push,
+}
+
+#[derive(Args, Debug)]
+pub struct DiagramArgs {
+    /// The diagram to compute.
+    #[arg(value_enum)]
+    pub kind: DiagramKindArg,
+    /// The part file (JSON).
+    pub part: PathBuf,
+    /// Finger-part friction coefficient, replacing the file's "mu".
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+    /// Write the diagram as SVG to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Write the diagram as JSON (schema suregrasp/1) to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct QueryArgs {
+    /// The part file (JSON).
+    pub part: PathBuf,
+    /// The motion.
+    #[arg(long, value_enum)]
+    pub motion: Motion,
+    /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub phi: f64,
+    /// Push direction, degrees counter-clockwise from the plane; outside (0, 180) the answer is
+    /// "not guaranteed".
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub delta: f64,
+    /// Finger-part friction coefficient, replacing the file's "mu".
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+}
+
+#[derive(Args, Debug)]
+pub struct DemoArgs {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
+    pub out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct PartsArgs {
+    /// Copy the example part files into DIR (created if missing) as starting points.
+    #[arg(long, value_name = "DIR")]
+    pub write: Option<PathBuf>,
+    /// With --write: replace files that already exist.
+    #[arg(long, requires = "write")]
+    pub force: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
+        }
+    };
+    let mut out = output::Out::default();
+    let result = match cli.command {
+        Command::Diagram(a) => commands::diagram(&a, &mut out),
+        Command::Query(a) => commands::query(&a, &mut out),
+        Command::Demo(a) => commands::demo(&a, &mut out),
+        Command::Parts(a) => commands::parts(&a, &mut out),
+    };
+    match result {
+        Ok(code) => code,
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            if err.downcast_ref::<BadInput>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}

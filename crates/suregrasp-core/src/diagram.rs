@@ -152,7 +152,7 @@ pub enum Location {
 impl Diagram {
     /// Locate the move `(delta, phi)` (degrees; phi taken mod 360).
     pub fn locate(&self, delta: f64, phi: f64) -> Location {
-        if !(delta > 0.0 && delta < 180.0) || !phi.is_finite() {
+        if delta <= 0.0 || delta >= 180.0 || delta.is_nan() || !phi.is_finite() {
             return Location::Outside;
         }
         let phi = norm360(phi);

@@ -28,6 +28,7 @@
 //! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(2)); // settles on e2
 //! ```
 
+pub mod contact_pairs;
 pub mod diagram;
 pub mod numeric;
 pub mod part;

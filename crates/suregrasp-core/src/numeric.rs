@@ -16,6 +16,7 @@
 //! | [`COLLINEAR_SIN_TOL`] | 1e-12 | a hull vertex whose turn has `sin < tol` is collinear and dropped |
 //! | [`DUPLICATE_REL_TOL`] | 1e-12 | two input points closer than `tol * diameter` are one point |
 //! | [`BOUNDARY_REL_TOL`] | 1e-9 | a COF closer than `tol * diameter` to an edge line is *on* the boundary |
+//! | [`LENGTH_TIE_REL_TOL`] | 1e-9 | edge lengths this close (relative) tie for the choice of `e1` |
 //! | [`ANGLE_TOL_DEG`] | 1e-9 degrees | decision deltas closer than this are one event; a query closer than this to a boundary is *on* it |
 //!
 //! The angle tolerance is far below anything physical (a 10 cm part turned by 1e-9 degrees moves
@@ -39,6 +40,9 @@ pub const COLLINEAR_SIN_TOL: f64 = 1e-12;
 pub const DUPLICATE_REL_TOL: f64 = 1e-12;
 /// A COF closer than `BOUNDARY_REL_TOL * diameter` to an edge's line counts as on the boundary.
 pub const BOUNDARY_REL_TOL: f64 = 1e-9;
+/// Edge lengths within this relative difference are equal when choosing the longest edge `e1`
+/// (ties go to the lowest input index).
+pub const LENGTH_TIE_REL_TOL: f64 = 1e-9;
 /// Angles (degrees) closer than this are the same angle: coincident decision events are merged,
 /// and a query point this close to a region boundary is on the boundary.
 pub const ANGLE_TOL_DEG: f64 = 1e-9;

@@ -29,7 +29,7 @@
 
 use crate::numeric::{
     cross3, cw_angle, friction_angle, orient, Orientation, BOUNDARY_REL_TOL, COLLINEAR_SIN_TOL,
-    DUPLICATE_REL_TOL,
+    DUPLICATE_REL_TOL, LENGTH_TIE_REL_TOL,
 };
 use serde::Serialize;
 
@@ -233,7 +233,10 @@ impl Part {
         let mut best = 0;
         for k in 1..n {
             let (lk, lb) = (len(k), len(best));
-            if lk > lb || (lk == lb && hull[k] < hull[best]) {
+            // Lengths equal up to rounding are a tie (a regular polygon's e1 is then the edge
+            // starting at the lowest input index, not whichever rounding made longest).
+            let tie = (lk - lb).abs() <= LENGTH_TIE_REL_TOL * lb;
+            if (lk > lb && !tie) || (tie && hull[k] < hull[best]) {
                 best = k;
             }
         }
@@ -483,6 +486,20 @@ mod tests {
         assert!(w.contains(&PartWarning::Redundant {
             dropped: vec![1, 3]
         }));
+    }
+
+    #[test]
+    fn regular_polygon_e1_starts_at_the_lowest_input_index_despite_rounding() {
+        for start in 0..8 {
+            let pts: Vec<[f64; 2]> = (0..8)
+                .map(|i| {
+                    let a = (22.5 + 45.0 * ((i + start) % 8) as f64).to_radians();
+                    [10.0 * a.cos(), 10.0 * a.sin()]
+                })
+                .collect();
+            let (p, _) = Part::new("oct", &pts, Some([0.0, 0.0]), 1.0).unwrap();
+            assert_eq!(p.input_index(0), 0);
+        }
     }
 
     #[test]

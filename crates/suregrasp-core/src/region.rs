@@ -90,17 +90,16 @@ impl Trapezoid {
             let lo1 = self.lo(x1).max(a);
             let hi0 = self.hi(x0).min(b);
             let hi1 = self.hi(x1).min(b);
-            if hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG {
-                if hi0 >= lo0 - ANGLE_TOL_DEG && hi1 >= lo1 - ANGLE_TOL_DEG {
-                    out.push(Trapezoid {
-                        d0: x0,
-                        d1: x1,
-                        lo0,
-                        lo1,
-                        hi0: hi0.max(lo0),
-                        hi1: hi1.max(lo1),
-                    });
-                }
+            let nonempty = hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG;
+            if nonempty && hi0 >= lo0 - ANGLE_TOL_DEG && hi1 >= lo1 - ANGLE_TOL_DEG {
+                out.push(Trapezoid {
+                    d0: x0,
+                    d1: x1,
+                    lo0,
+                    lo1,
+                    hi0: hi0.max(lo0),
+                    hi1: hi1.max(lo1),
+                });
             }
         }
         out

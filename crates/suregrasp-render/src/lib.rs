@@ -1,12 +1,857 @@
 //! SVG rendering of suregrasp diagrams in the style of Brost 1985's figures.
 //!
-//! (Placeholder API: being implemented.)
+//! [`diagram_svg`] draws a push-stability diagram the way the paper's Figure 23 does, with the
+//! part beside it:
+//!
+//! * **Axes.** `delta` (push direction, 0-180) across, `phi` (plane orientation, 0-360) up, both
+//!   to the same scale so the 45-degree boundaries look like 45 degrees; ticks and numbers every
+//!   30 degrees.
+//! * **Features.** Each edge-flat line `phi = xi_k` is a thin line across the diagram, labelled
+//!   `e_k` at the right margin (`e1` both at 0 and at 360, which are the same line). The vertex
+//!   first-contact bands are marked on a bracket in the left margin and labelled `V_i` (band of
+//!   `V_i` between `xi_i` below and `xi_{i-1}` above).
+//! * **Regions.** Every labelled region is filled with a light colour of its own (the same hue
+//!   as its edge in the part drawing) and labelled inside its largest polygon (`e2`); the region
+//!   where the part rolls forever is hatched grey and labelled `rolls`.
+//! * **Boundaries.** Convergent (an edge lies flat and stays) as a double line, divergent as a
+//!   single bold line, and the ends of partial convergence (`delta` fixed) dashed.
+//! * **Part.** The polygon in the user's coordinates, scaled to fit, with its edges `e_k` in
+//!   their regions' colours (black when the edge is never stable), its vertices `V_i` with the
+//!   user's input index (`input #3`) and the centre of friction as a circled cross.
+//!
+//! Everything drawn is the computed geometry itself: region polygons from
+//! [`Region::polygons`](suregrasp_core::region::Region::polygons) and boundary segments from
+//! [`Diagram::boundaries`], written as exact vector paths (coordinates rounded to 1/100 px).
+//! Nothing is rasterised or sampled.
+//!
+//! Parts with more than 24 edges get no per-feature labels (they would overlap); only `e1` and
+//! `V1` are named in the part drawing, so the numbering can still be read.
+//!
+//! The SVG is self-contained (one `<pattern>` in `<defs>` for the hatch, ids prefixed `sg-`)
+//! and its elements carry classes for styling and tests: `region` (with `data-label`),
+//! `region-label`, `edge-line`, `boundary divergent|convergent|partial`, `edge-label`,
+//! `band-label`, `part-edge`, `part-edge-label`, `part-vertex-label`, `cof`.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{part::Part, push::push_stability};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &push_stability(&tri));
+//! assert!(svg.starts_with("<svg"));
+//! assert!(svg.contains("triangle — push-stability — μ = 0.25, α = 14.04°"));
+//! // std::fs::write("triangle.svg", svg).unwrap();
+//! ```
 
-use suregrasp_core::{diagram::Diagram, part::Part};
+mod layout;
+mod style;
+
+use std::collections::HashSet;
+use std::fmt::Write as _;
+
+use svg::node::element::{
+    Circle, ClipPath, Definitions, Group, Line, Path, Pattern, Rectangle, Text, Title,
+};
+use svg::Document;
+
+use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, Label, LabelledRegion};
+use suregrasp_core::part::Part;
+use suregrasp_core::push::bands;
+
+use style::{edge_colour, num, text_width, EdgeColour, FONT_FAMILY, NEUTRAL_TEXT};
+
+/// Parts with more edges than this get no per-feature labels.
+const MAX_LABELLED_FEATURES: usize = 24;
+
+/// A boundary this close (degrees) to phi = 0 or 360 lies on the seam and is drawn on both.
+const SEAM_TOL: f64 = 1e-9;
+
+/// Pixels per degree, on both axes.
+const SCALE: f64 = 1.6;
+/// Left edge of the diagram's plot area.
+const X0: f64 = 104.0;
+/// Top of the plot area (phi = 360).
+const Y0: f64 = 56.0;
+const PLOT_W: f64 = 180.0 * SCALE;
+const PLOT_H: f64 = 360.0 * SCALE;
+/// The part panel, right of the diagram.
+const PANEL_X: f64 = X0 + PLOT_W + 64.0;
+const PANEL_Y: f64 = Y0;
+const PANEL_W: f64 = 340.0;
+const PANEL_H: f64 = 330.0;
+const WIDTH: f64 = PANEL_X + PANEL_W + 16.0;
+const HEIGHT: f64 = Y0 + PLOT_H + 58.0;
+
+const TITLE_SIZE: f64 = 16.0;
+const AXIS_TITLE_SIZE: f64 = 13.0;
+const TICK_SIZE: f64 = 11.0;
+const LABEL_SIZE: f64 = 12.0;
+const REGION_LABEL_SIZE: f64 = 15.0;
+const SMALL_SIZE: f64 = 9.5;
+
+fn x_of(delta: f64) -> f64 {
+    X0 + delta * SCALE
+}
+
+fn y_of(phi: f64) -> f64 {
+    Y0 + PLOT_H - phi * SCALE
+}
+
+fn screen(p: [f64; 2]) -> [f64; 2] {
+    [x_of(p[0]), y_of(p[1])]
+}
 
 /// Render `diagram` of `part` as a standalone SVG document: the diagram in the paper's axes
 /// (delta 0-180 across, phi 0-360 up) with the part drawn beside it.
 pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
-    let _ = (part, diagram);
-    String::from("<svg xmlns=\"http://www.w3.org/2000/svg\"/>")
+    let n = part.len();
+    let labelled = n <= MAX_LABELLED_FEATURES;
+    let colours: Vec<EdgeColour> = (0..n).map(edge_colour).collect();
+    let stable: HashSet<usize> = diagram
+        .regions
+        .iter()
+        .filter_map(|r| match r.label {
+            Label::Edge { edge } => Some(edge),
+            Label::Rolls => None,
+        })
+        .collect();
+    let title = format!(
+        "{} — {} — μ = {}, α = {:.2}°",
+        if part.name().is_empty() {
+            "part"
+        } else {
+            part.name()
+        },
+        diagram.kind.name(),
+        part.mu(),
+        diagram.alpha
+    );
+    let has_rolls = diagram.regions.iter().any(|r| r.label == Label::Rolls);
+
+    let doc = Document::new()
+        .set("width", num(WIDTH))
+        .set("height", num(HEIGHT))
+        .set("viewBox", format!("0 0 {} {}", num(WIDTH), num(HEIGHT)))
+        .set("font-family", FONT_FAMILY)
+        .add(Title::new(title.clone()))
+        .add(definitions())
+        .add(
+            Rectangle::new()
+                .set("width", "100%")
+                .set("height", "100%")
+                .set("fill", "white"),
+        )
+        .add(
+            text(X0 - 90.0, 28.0, &title, TITLE_SIZE, "start")
+                .set("font-weight", "bold")
+                .set("class", "title"),
+        )
+        .add(regions(part, diagram, &colours))
+        .add(edge_lines(part))
+        .add(boundaries(&diagram.boundaries))
+        .add(region_labels(part, diagram, &colours))
+        .add(axes())
+        .add(margin_labels(part, &colours, &stable, labelled))
+        .add(part_panel(part, &colours, &stable, labelled))
+        .add(legend(has_rolls));
+    doc.to_string()
 }
+
+fn definitions() -> Definitions {
+    let hatch = Pattern::new()
+        .set("id", "sg-rolls-hatch")
+        .set("patternUnits", "userSpaceOnUse")
+        .set("width", 7)
+        .set("height", 7)
+        .set("patternTransform", "rotate(45)")
+        .add(
+            Rectangle::new()
+                .set("width", 7)
+                .set("height", 7)
+                .set("fill", style::ROLLS_BACKGROUND),
+        )
+        .add(
+            Line::new()
+                .set("x1", 0)
+                .set("y1", 0)
+                .set("x2", 0)
+                .set("y2", 7)
+                .set("stroke", style::ROLLS_HATCH)
+                .set("stroke-width", 2),
+        );
+    let clip = ClipPath::new().set("id", "sg-plot-clip").add(
+        Rectangle::new()
+            .set("x", num(X0))
+            .set("y", num(Y0))
+            .set("width", num(PLOT_W))
+            .set("height", num(PLOT_H)),
+    );
+    Definitions::new().add(hatch).add(clip)
+}
+
+fn text(x: f64, y: f64, content: &str, size: f64, anchor: &str) -> Text {
+    Text::new(content)
+        .set("x", num(x))
+        .set("y", num(y))
+        .set("font-size", num(size))
+        .set("text-anchor", anchor)
+}
+
+/// Text centred (both ways) on `c`.
+fn centred_text(c: [f64; 2], content: &str, size: f64) -> Text {
+    // The optical centre of lower-case and digit glyphs sits about 0.35 em above the baseline.
+    text(c[0], c[1] + 0.35 * size, content, size, "middle")
+}
+
+fn label_name(label: Label) -> String {
+    match label {
+        Label::Edge { edge } => format!("e{}", Part::edge_label(edge)),
+        Label::Rolls => "rolls".to_string(),
+    }
+}
+
+fn polygon_d(d: &mut String, pts: &[[f64; 2]]) {
+    for (i, p) in pts.iter().enumerate() {
+        let _ = write!(
+            d,
+            "{}{} {}",
+            if i == 0 { "M" } else { "L" },
+            num(p[0]),
+            num(p[1])
+        );
+    }
+    d.push('Z');
+}
+
+fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
+    let _ = write!(
+        d,
+        "M{} {}L{} {}",
+        num(a[0]),
+        num(a[1]),
+        num(b[0]),
+        num(b[1])
+    );
+}
+
+fn regions(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
+    let mut g = Group::new().set("class", "regions");
+    for r in &diagram.regions {
+        let mut d = String::new();
+        for poly in r.region.polygons() {
+            let pts: Vec<[f64; 2]> = poly.iter().map(|&p| screen(p)).collect();
+            polygon_d(&mut d, &pts);
+        }
+        if d.is_empty() {
+            continue;
+        }
+        let (fill, seam_stroke, tip) = match r.label {
+            Label::Edge { edge } => {
+                let [i, j] = part.edge_input(edge);
+                (
+                    colours[edge].fill.clone(),
+                    colours[edge].fill.clone(),
+                    format!(
+                        "e{}: the push ends with e{} (input vertices #{i}-#{j}) flat on the plane, φ = {:.2}°",
+                        edge + 1,
+                        edge + 1,
+                        r.final_phi
+                    ),
+                )
+            }
+            Label::Rolls => (
+                "url(#sg-rolls-hatch)".to_string(),
+                "none".to_string(),
+                "rolls: no edge is stable at these deltas; the part rolls forever".to_string(),
+            ),
+        };
+        g = g.add(
+            Path::new()
+                .set("class", "region")
+                .set("data-label", label_name(r.label))
+                .set("d", d)
+                .set("fill", fill)
+                // A hairline of the same colour closes anti-aliasing seams between neighbours.
+                .set("stroke", seam_stroke)
+                .set("stroke-width", 0.6)
+                .add(Title::new(tip)),
+        );
+    }
+    g
+}
+
+fn edge_lines(part: &Part) -> Group {
+    let n = part.len();
+    // Many edge lines would grey out the diagram: fade them with the count.
+    let opacity = if n <= MAX_LABELLED_FEATURES {
+        0.9
+    } else {
+        (0.9 * MAX_LABELLED_FEATURES as f64 / n as f64).max(0.08)
+    };
+    let mut d = String::new();
+    for k in 0..n {
+        let xi = part.xi(k);
+        segment_d(&mut d, [x_of(0.0), y_of(xi)], [x_of(180.0), y_of(xi)]);
+        if k == 0 {
+            segment_d(&mut d, [x_of(0.0), y_of(360.0)], [x_of(180.0), y_of(360.0)]);
+        }
+    }
+    Group::new().add(
+        Path::new()
+            .set("class", "edge-line")
+            .set("d", d)
+            .set("fill", "none")
+            .set("stroke", "#6b6b6b")
+            .set("stroke-opacity", num(opacity))
+            .set("stroke-width", 0.7),
+    )
+}
+
+/// Boundaries in diagram order, one path each; a segment lying on the seam (phi = 0 or 360) is
+/// drawn on both copies of the seam, in the same path.
+fn boundaries(bs: &[Boundary]) -> Group {
+    let mut g = Group::new().set("class", "boundaries");
+    // Partial, then divergent, then convergent on top (the double lines read best unbroken).
+    for kind in [
+        BoundaryKind::Partial,
+        BoundaryKind::Divergent,
+        BoundaryKind::Convergent,
+    ] {
+        for b in bs.iter().filter(|b| b.kind == kind) {
+            let mut copies = vec![(b.from, b.to)];
+            let on = |v: f64| (b.from[1] - v).abs() <= SEAM_TOL && (b.to[1] - v).abs() <= SEAM_TOL;
+            if on(0.0) {
+                copies.push(([b.from[0], 360.0], [b.to[0], 360.0]));
+            } else if on(360.0) {
+                copies.push(([b.from[0], 0.0], [b.to[0], 0.0]));
+            }
+            let mut d = String::new();
+            for (f, t) in copies {
+                let (a, c) = (screen(f), screen(t));
+                if kind == BoundaryKind::Convergent {
+                    // Two parallel lines, 2.6 px apart centre to centre.
+                    let (dx, dy) = (c[0] - a[0], c[1] - a[1]);
+                    let len = dx.hypot(dy).max(1e-12);
+                    let (ox, oy) = (-dy / len * 1.3, dx / len * 1.3);
+                    segment_d(&mut d, [a[0] + ox, a[1] + oy], [c[0] + ox, c[1] + oy]);
+                    segment_d(&mut d, [a[0] - ox, a[1] - oy], [c[0] - ox, c[1] - oy]);
+                } else {
+                    segment_d(&mut d, a, c);
+                }
+            }
+            let path = Path::new()
+                .set("d", d)
+                .set("fill", "none")
+                .set("stroke", "black");
+            g = g.add(match kind {
+                // Round caps join the bends smoothly; the clip keeps them off the frame.
+                BoundaryKind::Divergent => path
+                    .set("class", "boundary divergent")
+                    .set("stroke-width", 2.2)
+                    .set("stroke-linecap", "round")
+                    .set("clip-path", "url(#sg-plot-clip)"),
+                BoundaryKind::Convergent => path
+                    .set("class", "boundary convergent")
+                    .set("stroke-width", 1.3),
+                BoundaryKind::Partial => path
+                    .set("class", "boundary partial")
+                    .set("stroke-width", 1.8)
+                    .set("stroke-dasharray", "7 4"),
+            });
+        }
+    }
+    g
+}
+
+/// Each region's label, inside its largest polygon: clear of every drawn line if possible, else
+/// clear of the boundaries, else just inside the polygon; left out when it does not fit.
+fn region_labels(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
+    let mut g = Group::new().set("class", "region-labels");
+    let boundary_segs: Vec<([f64; 2], [f64; 2])> = diagram
+        .boundaries
+        .iter()
+        .map(|b| (screen(b.from), screen(b.to)))
+        .collect();
+    let mut all_segs = boundary_segs.clone();
+    for k in 0..part.len() {
+        let y = y_of(part.xi(k));
+        all_segs.push(([x_of(0.0), y], [x_of(180.0), y]));
+    }
+    for LabelledRegion { label, region, .. } in &diagram.regions {
+        let name = label_name(*label);
+        let polys = region.polygons();
+        let Some(largest) = polys
+            .iter()
+            .max_by(|a, b| layout::area(a).abs().total_cmp(&layout::area(b).abs()))
+        else {
+            continue;
+        };
+        let pts: Vec<[f64; 2]> = largest.iter().map(|&p| screen(p)).collect();
+        let (w, h) = (
+            text_width(&name, REGION_LABEL_SIZE) + 8.0,
+            REGION_LABEL_SIZE + 4.0,
+        );
+        let spot = [all_segs.as_slice(), boundary_segs.as_slice(), &[]]
+            .iter()
+            .filter_map(|obstacles| layout::label_spot(&pts, obstacles, w, h))
+            .find(|&(_, fit)| fit >= 1.0);
+        // No room: an unreadable label is worse than none.
+        let Some((c, _)) = spot else {
+            continue;
+        };
+        let colour = match label {
+            Label::Edge { edge } => colours[*edge].text.as_str(),
+            Label::Rolls => NEUTRAL_TEXT,
+        };
+        g = g.add(
+            centred_text(c, &name, REGION_LABEL_SIZE)
+                .set("class", "region-label")
+                .set("font-weight", "bold")
+                .set("fill", colour)
+                .set("stroke", "white")
+                .set("stroke-width", 3)
+                .set("stroke-linejoin", "round")
+                .set("paint-order", "stroke"),
+        );
+    }
+    g
+}
+
+fn axes() -> Group {
+    let (xl, xr, yt, yb) = (x_of(0.0), x_of(180.0), y_of(360.0), y_of(0.0));
+    let mut g = Group::new().set("class", "axes").add(
+        Rectangle::new()
+            .set("class", "frame")
+            .set("x", num(xl))
+            .set("y", num(yt))
+            .set("width", num(PLOT_W))
+            .set("height", num(PLOT_H))
+            .set("fill", "none")
+            .set("stroke", "#222")
+            .set("stroke-width", 0.8),
+    );
+    let mut ticks = String::new();
+    for k in 0..=6 {
+        let delta = 30.0 * k as f64;
+        segment_d(&mut ticks, [x_of(delta), yb], [x_of(delta), yb + 5.0]);
+        g = g.add(text(
+            x_of(delta),
+            yb + 7.0 + TICK_SIZE,
+            &format!("{}", 30 * k),
+            TICK_SIZE,
+            "middle",
+        ));
+    }
+    for k in 0..=12 {
+        let phi = 30.0 * k as f64;
+        segment_d(&mut ticks, [xl - 5.0, y_of(phi)], [xl, y_of(phi)]);
+        g = g.add(text(
+            xl - 7.0,
+            y_of(phi) + 0.35 * TICK_SIZE,
+            &format!("{}", 30 * k),
+            TICK_SIZE,
+            "end",
+        ));
+    }
+    g = g.add(
+        Path::new()
+            .set("d", ticks)
+            .set("stroke", "#222")
+            .set("stroke-width", 0.8),
+    );
+    g = g.add(text(
+        0.5 * (xl + xr),
+        yb + 12.0 + TICK_SIZE + AXIS_TITLE_SIZE,
+        "δ (deg)",
+        AXIS_TITLE_SIZE,
+        "middle",
+    ));
+    let (tx, ty) = (X0 - 84.0, 0.5 * (yt + yb));
+    g.add(
+        text(tx, ty, "φ (deg)", AXIS_TITLE_SIZE, "middle")
+            .set("transform", format!("rotate(-90 {} {})", num(tx), num(ty))),
+    )
+}
+
+/// `e_k` at the right end of each edge-flat line and the vertex bands `V_i` on a bracket in the
+/// left margin, spread apart where they would touch.
+fn margin_labels(
+    part: &Part,
+    colours: &[EdgeColour],
+    stable: &HashSet<usize>,
+    labelled: bool,
+) -> Group {
+    let mut g = Group::new().set("class", "margin-labels");
+    if !labelled {
+        return g;
+    }
+    let n = part.len();
+    let gap = LABEL_SIZE + 1.0;
+    let (top, bottom) = (y_of(360.0) - 6.0, y_of(0.0) + 6.0);
+    let mut leaders = String::new();
+
+    // Right margin: e_k at phi = xi_k (e1 at 0 and at 360).
+    let mut wanted: Vec<(f64, usize)> = (0..n).map(|k| (y_of(part.xi(k)), k)).collect();
+    wanted.push((y_of(360.0), 0));
+    let ys: Vec<f64> = wanted.iter().map(|w| w.0).collect();
+    if let Some(placed) = layout::spread(&ys, gap, top, bottom) {
+        let xr = x_of(180.0);
+        for (&(want, k), &y) in wanted.iter().zip(&placed) {
+            let colour = if stable.contains(&k) {
+                colours[k].text.as_str()
+            } else {
+                NEUTRAL_TEXT
+            };
+            segment_d(&mut leaders, [xr, want], [xr + 4.0, want]);
+            segment_d(&mut leaders, [xr + 4.0, want], [xr + 8.0, y]);
+            g = g.add(
+                text(
+                    xr + 10.0,
+                    y + 0.35 * LABEL_SIZE,
+                    &format!("e{}", k + 1),
+                    LABEL_SIZE,
+                    "start",
+                )
+                .set("class", "edge-label")
+                .set("fill", colour),
+            );
+        }
+    }
+
+    // Left margin: the bands, on a bracket with ticks at the band ends.
+    let bs = bands(part);
+    let xb = X0 - 36.0;
+    let mut bracket = String::new();
+    segment_d(&mut bracket, [xb, y_of(0.0)], [xb, y_of(360.0)]);
+    for b in &bs {
+        segment_d(&mut bracket, [xb, y_of(b.lo)], [xb + 5.0, y_of(b.lo)]);
+    }
+    segment_d(&mut bracket, [xb, y_of(360.0)], [xb + 5.0, y_of(360.0)]);
+    g = g.add(
+        Path::new()
+            .set("class", "band-bracket")
+            .set("d", bracket)
+            .set("fill", "none")
+            .set("stroke", "#444")
+            .set("stroke-width", 0.9),
+    );
+    let ys: Vec<f64> = bs.iter().map(|b| y_of(0.5 * (b.lo + b.hi))).collect();
+    if let Some(placed) = layout::spread(&ys, gap, top, bottom) {
+        for (b, (&want, &y)) in bs.iter().zip(ys.iter().zip(&placed)) {
+            if (want - y).abs() > 0.5 {
+                segment_d(&mut leaders, [xb, want], [xb - 4.0, y]);
+            }
+            g = g.add(
+                text(
+                    xb - 5.0,
+                    y + 0.35 * LABEL_SIZE,
+                    &format!("V{}", b.vertex + 1),
+                    LABEL_SIZE,
+                    "end",
+                )
+                .set("class", "band-label"),
+            );
+        }
+    }
+    g.add(
+        Path::new()
+            .set("d", leaders)
+            .set("fill", "none")
+            .set("stroke", "#555")
+            .set("stroke-width", 0.7),
+    )
+}
+
+/// Centre for a `w` x `h` label pushed out from anchor `p` along unit direction `u` so that its
+/// box starts `r` px away.
+fn pushed_out(p: [f64; 2], u: [f64; 2], r: f64, w: f64, h: f64) -> [f64; 2] {
+    let extent = u[0].abs() * w / 2.0 + u[1].abs() * h / 2.0;
+    [p[0] + u[0] * (r + extent), p[1] + u[1] * (r + extent)]
+}
+
+fn unit(v: [f64; 2]) -> [f64; 2] {
+    let l = v[0].hypot(v[1]);
+    if l > 0.0 {
+        [v[0] / l, v[1] / l]
+    } else {
+        [0.0, -1.0]
+    }
+}
+
+fn part_panel(
+    part: &Part,
+    colours: &[EdgeColour],
+    stable: &HashSet<usize>,
+    labelled: bool,
+) -> Group {
+    let n = part.len();
+    let mut g = Group::new().set("class", "part").add(
+        Rectangle::new()
+            .set("x", num(PANEL_X))
+            .set("y", num(PANEL_Y))
+            .set("width", num(PANEL_W))
+            .set("height", num(PANEL_H))
+            .set("rx", 6)
+            .set("fill", "#fbfbfb")
+            .set("stroke", "#bbbbbb")
+            .set("stroke-width", 0.8),
+    );
+    g = g.add(text(
+        PANEL_X + 10.0,
+        PANEL_Y + 18.0,
+        &format!("part (input coordinates), {n} vertices"),
+        LABEL_SIZE,
+        "start",
+    ));
+
+    // Fit the outline into the panel, leaving room for labels; y up.
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for p in part.vertices() {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    let pad = if labelled { 58.0 } else { 30.0 };
+    let (ax, ay, aw, ah) = (
+        PANEL_X + pad,
+        PANEL_Y + 26.0 + pad,
+        PANEL_W - 2.0 * pad,
+        PANEL_H - 26.0 - 2.0 * pad,
+    );
+    let s = (aw / (x1 - x0).max(1e-300)).min(ah / (y1 - y0).max(1e-300));
+    let (cx, cy) = (ax + aw / 2.0, ay + ah / 2.0);
+    let (mx, my) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let map = |p: [f64; 2]| [cx + (p[0] - mx) * s, cy - (p[1] - my) * s];
+    let vs: Vec<[f64; 2]> = part.vertices().iter().map(|&p| map(p)).collect();
+
+    let mut outline = String::new();
+    polygon_d(&mut outline, &vs);
+    g = g.add(
+        Path::new()
+            .set("d", outline)
+            .set("fill", "#eeeeee")
+            .set("stroke", "none"),
+    );
+    // Outward normal of edge k on screen: the part is counter-clockwise in y-up coordinates, so
+    // clockwise on screen (y down), where the outward side of direction (dx, dy) is (-dy, dx).
+    let normal = |k: usize| {
+        let (a, b) = (vs[k], vs[(k + 1) % n]);
+        unit([a[1] - b[1], b[0] - a[0]])
+    };
+    for k in 0..n {
+        let (a, b) = (vs[k], vs[(k + 1) % n]);
+        let (stroke, width) = if stable.contains(&k) {
+            (colours[k].stroke.as_str(), 3.2)
+        } else {
+            ("#222222", 1.6)
+        };
+        g = g.add(
+            Line::new()
+                .set("class", "part-edge")
+                .set("data-edge", format!("e{}", k + 1))
+                .set("x1", num(a[0]))
+                .set("y1", num(a[1]))
+                .set("x2", num(b[0]))
+                .set("y2", num(b[1]))
+                .set("stroke", stroke)
+                .set("stroke-width", width)
+                .set("stroke-linecap", "round"),
+        );
+    }
+    for k in (0..n).filter(|&k| labelled || k == 0) {
+        let (a, b) = (vs[k], vs[(k + 1) % n]);
+        // Without per-vertex labels, e1's label also says where the numbering starts.
+        let name = if labelled {
+            format!("e{}", k + 1)
+        } else {
+            format!("e1 from V1 (input #{})", part.input_index(0))
+        };
+        let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+        let (w, h) = (text_width(&name, LABEL_SIZE), LABEL_SIZE);
+        let gap = if labelled { 5.0 } else { 12.0 };
+        let c = pushed_out(mid, normal(k), gap, w, h);
+        if !labelled {
+            // A leader from the (short) edge to the side of the label box facing it.
+            let (dx, dy) = (mid[0] - c[0], mid[1] - c[1]);
+            let t = 1.0 / (dx.abs() / (w / 2.0 + 2.0)).max(dy.abs() / (h / 2.0 + 2.0));
+            let mut d = String::new();
+            segment_d(&mut d, mid, [c[0] + t * dx, c[1] + t * dy]);
+            g = g.add(
+                Path::new()
+                    .set("d", d)
+                    .set("stroke", "#555555")
+                    .set("stroke-width", 0.8),
+            );
+        }
+        let colour = if stable.contains(&k) {
+            colours[k].text.as_str()
+        } else {
+            NEUTRAL_TEXT
+        };
+        g = g.add(
+            centred_text(c, &name, LABEL_SIZE)
+                .set("class", "part-edge-label")
+                .set("font-weight", "bold")
+                .set("fill", colour),
+        );
+    }
+    let mut dots = Group::new();
+    if !labelled {
+        let v = vs[0];
+        dots = dots.add(
+            Circle::new()
+                .set("cx", num(v[0]))
+                .set("cy", num(v[1]))
+                .set("r", 2.4)
+                .set("fill", "black"),
+        );
+    }
+    for k in (0..n).filter(|_| labelled) {
+        let v = vs[k];
+        dots = dots.add(
+            Circle::new()
+                .set("cx", num(v[0]))
+                .set("cy", num(v[1]))
+                .set("r", 2.4)
+                .set("fill", "black"),
+        );
+        // Vertex V_{k+1} joins e_k (before) and e_{k+1} (after).
+        let u = unit({
+            let (p, q) = (normal((k + n - 1) % n), normal(k));
+            [p[0] + q[0], p[1] + q[1]]
+        });
+        let (name, input) = (
+            format!("V{}", k + 1),
+            format!("input #{}", part.input_index(k)),
+        );
+        let w = text_width(&name, LABEL_SIZE).max(text_width(&input, SMALL_SIZE));
+        let h = LABEL_SIZE + SMALL_SIZE + 2.0;
+        let c = pushed_out(v, u, 4.0, w, h);
+        let top = c[1] - h / 2.0;
+        g = g.add(
+            Group::new()
+                .set("class", "part-vertex-label")
+                .add(text(
+                    c[0],
+                    top + LABEL_SIZE * 0.85,
+                    &name,
+                    LABEL_SIZE,
+                    "middle",
+                ))
+                .add(
+                    text(c[0], top + h - 1.0, &input, SMALL_SIZE, "middle").set("fill", "#666666"),
+                ),
+        );
+    }
+    g = g.add(dots);
+
+    // The COF: a circled cross.
+    let c = map(part.cof());
+    let r = 5.0;
+    let mut cross = String::new();
+    segment_d(&mut cross, [c[0] - r, c[1]], [c[0] + r, c[1]]);
+    segment_d(&mut cross, [c[0], c[1] - r], [c[0], c[1] + r]);
+    g.add(
+        Group::new()
+            .set("class", "cof")
+            .add(
+                Circle::new()
+                    .set("cx", num(c[0]))
+                    .set("cy", num(c[1]))
+                    .set("r", r)
+                    .set("fill", "white")
+                    .set("stroke", "black")
+                    .set("stroke-width", 1.2),
+            )
+            .add(
+                Path::new()
+                    .set("d", cross)
+                    .set("stroke", "black")
+                    .set("stroke-width", 1.2),
+            )
+            .add(text(c[0] + 8.0, c[1] - 6.0, "COF", SMALL_SIZE, "start")),
+    )
+}
+
+/// Line styles, explained.
+fn legend(has_rolls: bool) -> Group {
+    let x = PANEL_X + 10.0;
+    let mut y = PANEL_Y + PANEL_H + 28.0;
+    let mut g = Group::new().set("class", "legend");
+    let sample = |d: String| {
+        Path::new()
+            .set("class", "legend-sample")
+            .set("d", d)
+            .set("fill", "none")
+            .set("stroke", "black")
+    };
+    let row = 22.0;
+    let mut items: Vec<(Path, &str)> = Vec::new();
+    let mut d = String::new();
+    segment_d(&mut d, [x, y - 1.3], [x + 34.0, y - 1.3]);
+    segment_d(&mut d, [x, y + 1.3], [x + 34.0, y + 1.3]);
+    items.push((
+        sample(d).set("stroke-width", 1.3),
+        "convergent: the edge lands flat and stays",
+    ));
+    let mut d = String::new();
+    segment_d(&mut d, [x, y + row], [x + 34.0, y + row]);
+    items.push((
+        sample(d).set("stroke-width", 2.2),
+        "divergent: the part turns away on both sides",
+    ));
+    let mut d = String::new();
+    segment_d(&mut d, [x, y + 2.0 * row], [x + 34.0, y + 2.0 * row]);
+    items.push((
+        sample(d)
+            .set("stroke-width", 1.8)
+            .set("stroke-dasharray", "7 4"),
+        "partial: the edge's stability ends (δ fixed)",
+    ));
+    let mut d = String::new();
+    segment_d(&mut d, [x, y + 3.0 * row], [x + 34.0, y + 3.0 * row]);
+    items.push((
+        sample(d).set("stroke", "#6b6b6b").set("stroke-width", 0.7),
+        "edge-flat line φ = ξk, labelled ek",
+    ));
+    for (k, (p, caption)) in items.into_iter().enumerate() {
+        let yy = y + k as f64 * row;
+        g = g
+            .add(p)
+            .add(text(x + 44.0, yy + 0.35 * 11.0, caption, 11.0, "start"));
+    }
+    y += 4.0 * row;
+    if has_rolls {
+        g = g
+            .add(
+                Rectangle::new()
+                    .set("x", num(x))
+                    .set("y", num(y - 7.0))
+                    .set("width", 34)
+                    .set("height", 14)
+                    .set("fill", "url(#sg-rolls-hatch)"),
+            )
+            .add(text(
+                x + 44.0,
+                y + 0.35 * 11.0,
+                "rolls: no edge is stable, the part rolls forever",
+                11.0,
+                "start",
+            ));
+        y += row;
+    }
+    let notes = [
+        "A region's label is the edge that ends flat on the plane.",
+        "φ: plane angle, clockwise from e1; δ: push direction,",
+        "counter-clockwise from the plane. V: vertex contact bands.",
+    ];
+    for (k, note) in notes.iter().enumerate() {
+        g = g.add(text(x, y + 6.0 + k as f64 * 15.0, note, 10.5, "start").set("fill", "#444444"));
+    }
+    g
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,795 @@
+//! End-to-end tests of the `suregrasp` binary.
+
+use serde_json::Value;
+use std::fs;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn run_in(dir: Option<&Path>, args: &[&str]) -> Run {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_suregrasp"));
+    cmd.args(args);
+    if let Some(d) = dir {
+        cmd.current_dir(d);
+    }
+    let out = cmd.output().expect("run suregrasp");
+    Run {
+        code: out.status.code().expect("exit code"),
+        stdout: String::from_utf8(out.stdout).expect("utf-8 stdout"),
+        stderr: String::from_utf8(out.stderr).expect("utf-8 stderr"),
+    }
+}
+
+fn run(args: &[&str]) -> Run {
+    run_in(None, args)
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../parts")
+        .join(format!("{name}.json"))
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn listing(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn query(part: &str, phi: &str, delta: &str) -> Value {
+    let r = run(&[
+        "query", part, "--motion", "push", "--phi", phi, "--delta", delta,
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.stdout.lines().count(), 1, "one line: {}", r.stdout);
+    serde_json::from_str(&r.stdout).expect("query prints JSON")
+}
+
+/// Write `text` as `<name>.json` in a fresh directory, run `diagram` (asking for both outputs)
+/// and `query` on it, and check: exit code 2, one message on stderr that starts with
+/// `error: FILE: ` and contains every `expect`, and no file created.
+fn assert_bad(name: &str, text: &str, expect: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join(format!("{name}.json"));
+    fs::write(&file, text).unwrap();
+    let svg = dir.path().join("out.svg");
+    let json = dir.path().join("out.json");
+    let prefix = format!("error: {}: ", file.display());
+    let runs = [
+        run(&[
+            "diagram",
+            "push-stability",
+            s(&file),
+            "--svg",
+            s(&svg),
+            "--json",
+            s(&json),
+        ]),
+        run(&[
+            "query",
+            s(&file),
+            "--motion",
+            "push",
+            "--phi",
+            "10",
+            "--delta",
+            "90",
+        ]),
+    ];
+    for r in runs {
+        assert_eq!(r.code, 2, "{name}: {}", r.stderr);
+        assert!(r.stdout.is_empty(), "{name}: stdout {}", r.stdout);
+        assert_eq!(
+            r.stderr.lines().count(),
+            1,
+            "{name}: one message: {}",
+            r.stderr
+        );
+        assert!(
+            r.stderr.starts_with(&prefix),
+            "{name}: names the file: {}",
+            r.stderr
+        );
+        for e in expect {
+            assert!(r.stderr.contains(e), "{name}: {e:?} not in {}", r.stderr);
+        }
+        assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+    }
+    assert_eq!(listing(dir.path()), vec![format!("{name}.json")], "{name}");
+}
+
+const TRI: &str = r#""vertices": [[0, 0], [10, 0], [3, 2.5]]"#;
+
+// ----- bad input ---------------------------------------------------------------------------
+
+#[test]
+fn malformed_json_gives_line_and_column() {
+    assert_bad(
+        "syntax",
+        "{\n  \"vertices\": [[0, 0], [10, 0], [3, 2.5]],\n  \"mu\" 0.25\n}\n",
+        &["line 3, column 8: expected `:`"],
+    );
+    assert_bad(
+        "comma",
+        "{\"vertices\": [[0, 0], [10, 0] [3, 2.5]], \"mu\": 0.25}",
+        &["field \"vertices\": line 1, column 31: expected `,` or `]`"],
+    );
+    assert_bad(
+        "trailing",
+        &format!("{{{TRI}, \"mu\": 0.25}} x"),
+        &["trailing characters"],
+    );
+    assert_bad("empty", "  \n", &["the file is empty"]);
+    assert_bad(
+        "eof",
+        "{\"vertices\": [[0, 0]",
+        &["field \"vertices\": line 1, column 20: EOF while parsing"],
+    );
+}
+
+#[test]
+fn missing_fields() {
+    assert_bad(
+        "novertices",
+        r#"{"mu": 0.25}"#,
+        &["field \"vertices\": missing"],
+    );
+    assert_bad("nomu", &format!("{{{TRI}}}"), &["field \"mu\": missing"]);
+}
+
+#[test]
+fn wrong_types() {
+    assert_bad(
+        "three",
+        r#"{"vertices": [[0, 0], [10, 0, 1], [3, 2.5]], "mu": 0.25}"#,
+        &["field \"vertices[1]\": expected a point [x, y] of two numbers, found an array of 3 values"],
+    );
+    assert_bad(
+        "string_vertex",
+        r#"{"vertices": [[0, 0], [10, 0], "3, 2.5"], "mu": 0.25}"#,
+        &[
+            "field \"vertices[2]\": expected a point [x, y]",
+            "found the string",
+        ],
+    );
+    assert_bad(
+        "string_coord",
+        r#"{"vertices": [[0, 0], [10, "0"], [3, 2.5]], "mu": 0.25}"#,
+        &["field \"vertices[1][1]\": expected a number, found the string \"0\""],
+    );
+    assert_bad(
+        "vertices_number",
+        r#"{"vertices": 3, "mu": 0.25}"#,
+        &["field \"vertices\": expected a list of [x, y] points, found the number 3"],
+    );
+    assert_bad(
+        "cof3",
+        &format!("{{{TRI}, \"cof\": [1, 1, 1], \"mu\": 0.25}}"),
+        &["field \"cof\": expected a point [x, y] of two numbers"],
+    );
+    assert_bad(
+        "mu_string",
+        &format!("{{{TRI}, \"mu\": \"0.25\"}}"),
+        &["field \"mu\": expected a number, found the string \"0.25\""],
+    );
+    assert_bad(
+        "name_number",
+        &format!("{{\"name\": 7, {TRI}, \"mu\": 0.25}}"),
+        &["field \"name\": expected a string"],
+    );
+    assert_bad(
+        "name_empty",
+        &format!("{{\"name\": \" \", {TRI}, \"mu\": 0.25}}"),
+        &["field \"name\": the name must not be empty"],
+    );
+    assert_bad(
+        "array",
+        "[[0, 0], [10, 0], [3, 2.5]]",
+        &["expected a JSON object", "found an array of 3 values"],
+    );
+}
+
+#[test]
+fn too_few_points_and_zero_area() {
+    assert_bad(
+        "two",
+        r#"{"vertices": [[0, 0], [10, 0]], "mu": 0.25}"#,
+        &["field \"vertices\": needs at least 3 distinct points, found 2"],
+    );
+    assert_bad(
+        "repeated",
+        r#"{"vertices": [[0, 0], [10, 0], [0, 0]], "mu": 0.25}"#,
+        &["field \"vertices\": needs at least 3 distinct points, found 2"],
+    );
+    assert_bad(
+        "collinear",
+        r#"{"vertices": [[0, 0], [1, 1], [2, 2], [5, 5]], "mu": 0.25}"#,
+        &["field \"vertices\": the outline has zero area"],
+    );
+}
+
+#[test]
+fn non_finite_numbers() {
+    assert_bad(
+        "inf_vertex",
+        r#"{"vertices": [[0, 0], [1e999, 0], [3, 2.5]], "mu": 0.25}"#,
+        &["field \"vertices[1][0]\": line 1, column 28: number out of range"],
+    );
+    assert_bad(
+        "inf_cof",
+        &format!("{{{TRI}, \"cof\": [2, -1e999], \"mu\": 0.25}}"),
+        &["field \"cof[1]\"", "number out of range"],
+    );
+    assert_bad(
+        "inf_mu",
+        &format!("{{{TRI}, \"mu\": 1e400}}"),
+        &["field \"mu\"", "number out of range"],
+    );
+}
+
+#[test]
+fn cof_outside_or_on_boundary() {
+    assert_bad(
+        "cof_outside",
+        &format!("{{{TRI}, \"cof\": [5, 5], \"mu\": 0.25}}"),
+        &["field \"cof\": the COF (5, 5) lies outside the part's convex hull"],
+    );
+    assert_bad(
+        "cof_boundary",
+        &format!("{{{TRI}, \"cof\": [4, 0], \"mu\": 0.25}}"),
+        &[
+            "field \"cof\": the COF (4, 0) lies on the boundary",
+            "strictly inside",
+        ],
+    );
+}
+
+#[test]
+fn bad_mu() {
+    assert_bad(
+        "negative_mu",
+        &format!("{{{TRI}, \"mu\": -0.1}}"),
+        &["field \"mu\": the friction coefficient must be a finite number >= 0, got -0.1"],
+    );
+    assert_bad(
+        "interval_mu",
+        &format!("{{{TRI}, \"mu\": {{\"min\": 0.2, \"max\": 0.3}}}}"),
+        &["field \"mu\"", "not supported yet"],
+    );
+}
+
+#[test]
+fn unknown_repeated_and_unsupported_fields() {
+    assert_bad(
+        "colour",
+        &format!("{{{TRI}, \"mu\": 0.25, \"colour\": \"red\"}}"),
+        &["field \"colour\": unknown field"],
+    );
+    assert_bad(
+        "typo",
+        r#"{"vertice": [[0, 0], [10, 0], [3, 2.5]], "mu": 0.25}"#,
+        &["field \"vertice\": unknown field (did you mean \"vertices\"?)"],
+    );
+    assert_bad(
+        "uncertainty",
+        &format!("{{{TRI}, \"mu\": 0.25, \"uncertainty\": {{\"phi\": 1}}}}"),
+        &["field \"uncertainty\"", "not supported yet"],
+    );
+    assert_bad(
+        "duplicate",
+        &format!("{{{TRI}, \"mu\": 0.25, \"mu\": 0.3}}"),
+        &["field \"mu\"", "appears more than once"],
+    );
+}
+
+#[test]
+fn missing_or_unreadable_part_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("nope.json");
+    let out = dir.path().join("out.json");
+    let r = run(&["diagram", "push-stability", s(&missing), "--json", s(&out)]);
+    assert_eq!(r.code, 2);
+    assert!(r
+        .stderr
+        .starts_with(&format!("error: {}: cannot read", missing.display())));
+    // A directory is not a part file either.
+    let r = run(&[
+        "query",
+        s(dir.path()),
+        "--motion",
+        "push",
+        "--phi",
+        "1",
+        "--delta",
+        "90",
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("cannot read the part file"));
+    assert!(listing(dir.path()).is_empty());
+}
+
+#[test]
+fn bad_command_line_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.json");
+    let tri = example("triangle");
+    for (mu, expect) in [
+        (
+            "-1",
+            "error: --mu: the friction coefficient must be a finite number >= 0, got -1",
+        ),
+        (
+            "nan",
+            "error: --mu: the friction coefficient must be a finite number >= 0, got NaN",
+        ),
+        (
+            "1e999",
+            "error: --mu: the friction coefficient must be a finite number >= 0, got inf",
+        ),
+        ("abc", "--mu"),
+    ] {
+        let r = run(&[
+            "diagram",
+            "push-stability",
+            &tri,
+            "--mu",
+            mu,
+            "--json",
+            s(&out),
+        ]);
+        assert_eq!(r.code, 2, "{mu}: {}", r.stderr);
+        assert!(r.stderr.contains(expect), "{mu}: {}", r.stderr);
+    }
+    for (flag, v) in [("--phi", "nan"), ("--delta", "inf"), ("--phi", "-1e999")] {
+        let (phi, delta) = if flag == "--phi" {
+            (v, "90")
+        } else {
+            ("10", v)
+        };
+        let r = run(&[
+            "query", &tri, "--motion", "push", "--phi", phi, "--delta", delta,
+        ]);
+        assert_eq!(r.code, 2, "{flag} {v}: {}", r.stderr);
+        assert!(
+            r.stderr
+                .starts_with(&format!("error: {flag}: expected a finite number")),
+            "{}",
+            r.stderr
+        );
+    }
+    // Usage errors (clap) also exit 2.
+    for args in [
+        vec!["diagram", "seek-avoidance", tri.as_str()],
+        vec![
+            "query", &tri, "--motion", "squeeze", "--phi", "1", "--delta", "2",
+        ],
+        vec!["query", &tri, "--phi", "1", "--delta", "2"],
+        vec!["frobnicate"],
+    ] {
+        let r = run(&args);
+        assert_eq!(r.code, 2, "{args:?}: {}", r.stderr);
+    }
+    assert!(listing(dir.path()).is_empty());
+}
+
+#[test]
+fn refuses_to_overwrite_the_part_file_or_write_one_file_twice() {
+    let dir = tempfile::tempdir().unwrap();
+    let part = dir.path().join("tri.json");
+    fs::copy(example("triangle"), &part).unwrap();
+    let before = fs::read_to_string(&part).unwrap();
+    let r = run(&["diagram", "push-stability", s(&part), "--json", s(&part)]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("that is the part file"), "{}", r.stderr);
+    assert_eq!(fs::read_to_string(&part).unwrap(), before);
+    let x = dir.path().join("x");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        s(&part),
+        "--json",
+        s(&x),
+        "--svg",
+        s(&x),
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("name the same file"), "{}", r.stderr);
+    assert_eq!(listing(dir.path()), vec!["tri.json"]);
+}
+
+#[test]
+fn an_unwritable_output_is_a_failure_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("out.svg");
+    let json = dir.path().join("no-such-dir").join("out.json");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        &example("triangle"),
+        "--svg",
+        s(&svg),
+        "--json",
+        s(&json),
+    ]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(r.stderr.contains("cannot write"), "{}", r.stderr);
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+}
+
+// ----- queries -----------------------------------------------------------------------------
+
+#[test]
+fn query_inside_e2_region_of_the_triangle() {
+    let q = query(&example("triangle"), "230", "45");
+    assert_eq!(q["motion"], "push");
+    assert_eq!(q["phi"], 230.0);
+    assert_eq!(q["delta"], 45.0);
+    assert_eq!(q["guaranteed"], true);
+    assert_eq!(q["rolls"], false);
+    assert_eq!(q["outcome"]["plane1"]["edge"], 2);
+    assert_eq!(q["outcome"]["plane1"]["input"], serde_json::json!([1, 2]));
+    let final_phi = q["outcome"]["final_phi"].as_f64().unwrap();
+    assert!((final_phi - 199.654).abs() < 1e-3, "{final_phi}");
+    assert!(q["margin_deg"].as_f64().unwrap() > 0.0);
+    // phi is taken mod 360.
+    let q2 = query(&example("triangle"), "-130", "45");
+    assert_eq!(q2["outcome"], q["outcome"]);
+}
+
+#[test]
+fn query_on_a_boundary_is_not_guaranteed() {
+    let q = query(&example("triangle"), "263.65980825409014", "30");
+    assert_eq!(q["guaranteed"], false);
+    assert_eq!(q["rolls"], false);
+    assert!(q.get("outcome").is_none(), "{q}");
+    assert_eq!(q["margin_deg"], 0.0);
+}
+
+#[test]
+fn query_at_the_middle_of_every_dividing_boundary_is_not_guaranteed() {
+    // Divergent lines and dashed verticals divide regions; a convergent (edge-flat) line lies
+    // inside its edge's region.
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["triangle", "pentagon", "octagon"] {
+        let json = dir.path().join(format!("{name}.json"));
+        let r = run(&[
+            "diagram",
+            "push-stability",
+            &example(name),
+            "--json",
+            s(&json),
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let d: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+        let boundaries = d["boundaries"].as_array().unwrap();
+        assert!(!boundaries.is_empty());
+        for b in boundaries.iter().filter(|b| b["kind"] != "convergent") {
+            let (from, to) = (&b["from"], &b["to"]);
+            let delta = 0.5 * (from[0].as_f64().unwrap() + to[0].as_f64().unwrap());
+            let phi = 0.5 * (from[1].as_f64().unwrap() + to[1].as_f64().unwrap());
+            let q = query(&example(name), &phi.to_string(), &delta.to_string());
+            assert_eq!(q["guaranteed"], false, "{name}: {b} -> {q}");
+        }
+    }
+}
+
+#[test]
+fn query_outside_the_delta_range_is_not_guaranteed() {
+    for delta in ["0", "180", "200", "-45"] {
+        let q = query(&example("triangle"), "230", delta);
+        assert_eq!(q["guaranteed"], false, "{delta}");
+        assert!(q.get("outcome").is_none());
+    }
+}
+
+#[test]
+fn octagon_rolls_at_small_delta_and_settles_near_90() {
+    let q = query(&example("octagon"), "10", "30");
+    assert_eq!(q["guaranteed"], true);
+    assert_eq!(q["rolls"], true);
+    assert!(q.get("outcome").is_none());
+    let q = query(&example("octagon"), "10", "90");
+    assert_eq!(q["guaranteed"], true);
+    assert_eq!(q["rolls"], false);
+    assert_eq!(q["outcome"]["plane1"]["edge"], 1);
+}
+
+#[test]
+fn mu_override_replaces_the_files_mu() {
+    // The octagon rolls at delta = 30 with its file's mu = 1, but not with mu = 0.1.
+    let oct = example("octagon");
+    let r = run(&[
+        "query", &oct, "--motion", "push", "--phi", "10", "--delta", "30", "--mu", "0.1",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let q: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(q["rolls"], false, "{q}");
+    // The file may omit mu when --mu is given.
+    let dir = tempfile::tempdir().unwrap();
+    let part = dir.path().join("nomu.json");
+    fs::write(&part, format!("{{{TRI}}}")).unwrap();
+    let json = dir.path().join("d.json");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        s(&part),
+        "--mu",
+        "0.5",
+        "--json",
+        s(&json),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let d: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(d["part"]["mu"], 0.5);
+    assert_eq!(d["part"]["name"], "nomu", "name defaults to the file stem");
+}
+
+// ----- diagrams ----------------------------------------------------------------------------
+
+#[test]
+fn diagram_json_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("tri.svg");
+    let json = dir.path().join("tri.json");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        &example("triangle"),
+        "--svg",
+        s(&svg),
+        "--json",
+        s(&json),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    assert_eq!(r.stdout.lines().count(), 2, "{}", r.stdout);
+    assert_eq!(listing(dir.path()), vec!["tri.json", "tri.svg"]);
+
+    let text = fs::read_to_string(&svg).unwrap();
+    let head = text.trim_start();
+    assert!(
+        head.starts_with("<svg") || head.starts_with("<?xml"),
+        "{head:.40}"
+    );
+
+    let d: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(d["schema"], "suregrasp/1");
+    assert_eq!(d["kind"], "push-stability");
+    assert_eq!(d["part"]["name"], "triangle");
+    let edges = d["part"]["edges"].as_array().unwrap();
+    assert_eq!(edges.len(), 3);
+    assert_eq!(edges[1]["edge"], 2);
+    assert_eq!(edges[1]["input"], serde_json::json!([1, 2]));
+    let regions = d["regions"].as_array().unwrap();
+    assert_eq!(regions.len(), 3);
+    let mut total = 0.0;
+    for r in regions {
+        assert!(!r["polygons"].as_array().unwrap().is_empty());
+        total += r["area_deg2"].as_f64().unwrap();
+    }
+    assert!((total - 64800.0).abs() < 1e-6, "{total}");
+}
+
+#[test]
+fn diagram_areas_partition_the_plane_for_every_example() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["triangle", "square", "rectangle", "octagon", "pentagon"] {
+        let json = dir.path().join(format!("{name}.json"));
+        let r = run(&[
+            "diagram",
+            "push-stability",
+            &example(name),
+            "--json",
+            s(&json),
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let d: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+        let total: f64 = d["regions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r["area_deg2"].as_f64().unwrap())
+            .sum();
+        assert!((total - 64800.0).abs() < 1e-6, "{name}: {total}");
+    }
+}
+
+#[test]
+fn diagram_summary_without_output_files() {
+    let r = run(&["diagram", "push-stability", &example("triangle")]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let lines: Vec<&str> = r.stdout.lines().collect();
+    assert_eq!(lines.len(), 4, "{}", r.stdout);
+    assert!(lines[0].starts_with("triangle: push-stability diagram, 3 edges"));
+    assert!(
+        lines[1].contains("e1 (input 0-1): final phi 0.000"),
+        "{}",
+        lines[1]
+    );
+    assert!(
+        lines[2].contains("e2 (input 1-2): final phi 199.654")
+            && lines[2].contains("0.000 to 94.722"),
+        "{}",
+        lines[2]
+    );
+    let r = run(&["diagram", "push-stability", &example("octagon")]);
+    assert!(
+        r.stdout
+            .contains("rolls: area 48600.000 deg^2, delta 0.000 to 67.500 and 112.500 to 180.000"),
+        "{}",
+        r.stdout
+    );
+}
+
+#[test]
+fn non_convex_outline_warns_and_succeeds() {
+    let dir = tempfile::tempdir().unwrap();
+    let part = dir.path().join("dent.json");
+    fs::write(
+        &part,
+        r#"{"vertices": [[0, 0], [10, 0], [10, 10], [5, 8], [0, 10]], "mu": 0.25}"#,
+    )
+    .unwrap();
+    let r = run(&["diagram", "push-stability", s(&part)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stderr.starts_with(&format!(
+            "warning: {}: the outline is not convex",
+            part.display()
+        )),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stdout.contains("4 edges"), "{}", r.stdout);
+}
+
+// ----- demo and parts ----------------------------------------------------------------------
+
+const NAMES: [&str; 5] = ["triangle", "square", "rectangle", "octagon", "pentagon"];
+
+#[test]
+fn demo_writes_ten_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("demo");
+    let r = run(&["demo", "--out", s(&out)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.stdout.lines().count(), 10, "{}", r.stdout);
+    let mut expected: Vec<String> = NAMES
+        .iter()
+        .flat_map(|n| {
+            [
+                format!("{n}-push-stability.json"),
+                format!("{n}-push-stability.svg"),
+            ]
+        })
+        .collect();
+    expected.sort();
+    assert_eq!(listing(&out), expected);
+    for n in NAMES {
+        let path = out.join(format!("{n}-push-stability.json"));
+        assert!(r.stdout.contains(&format!("wrote {}", path.display())));
+        let d: Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(d["part"]["name"], n);
+    }
+}
+
+#[test]
+fn demo_works_from_any_directory_with_the_default_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = run_in(Some(dir.path()), &["demo"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 10);
+}
+
+#[test]
+fn demo_reports_a_failed_item_and_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    // A directory where one output file should go makes that one write fail.
+    fs::create_dir(dir.path().join("square-push-stability.svg")).unwrap();
+    let r = run(&["demo", "--out", s(dir.path())]);
+    assert_eq!(r.code, 1, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("square-push-stability.svg"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        r.stderr.contains("1 of 10 files could not be written"),
+        "{}",
+        r.stderr
+    );
+    assert_eq!(r.stdout.lines().count(), 9, "{}", r.stdout);
+    assert_eq!(listing(dir.path()).len(), 10, "no temporary files left");
+}
+
+#[test]
+fn parts_lists_and_writes_the_embedded_examples() {
+    let r = run(&["parts"]);
+    assert_eq!(r.code, 0);
+    let names: Vec<&str> = r
+        .stdout
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    assert_eq!(names, NAMES);
+
+    let dir = tempfile::tempdir().unwrap();
+    let r = run(&["parts", "--write", s(dir.path())]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    for n in NAMES {
+        let written = fs::read_to_string(dir.path().join(format!("{n}.json"))).unwrap();
+        assert_eq!(written, fs::read_to_string(example(n)).unwrap(), "{n}");
+        let d: Value = serde_json::from_str(&written).unwrap();
+        assert_eq!(d["name"], n, "the name matches the file stem");
+    }
+    // Existing files are kept unless --force.
+    fs::write(dir.path().join("square.json"), "mine").unwrap();
+    let r = run(&["parts", "--write", s(dir.path())]);
+    assert_eq!(r.code, 1);
+    assert!(r.stderr.contains("already exists"), "{}", r.stderr);
+    assert_eq!(
+        fs::read_to_string(dir.path().join("square.json")).unwrap(),
+        "mine"
+    );
+    let r = run(&["parts", "--write", s(dir.path()), "--force"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(
+        fs::read_to_string(dir.path().join("square.json")).unwrap(),
+        fs::read_to_string(example("square")).unwrap()
+    );
+}
+
+#[test]
+fn every_shipped_part_file_is_embedded() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../parts");
+    let mut shipped: Vec<String> = listing(&dir)
+        .into_iter()
+        .filter(|f| f.ends_with(".json"))
+        .collect();
+    shipped.sort();
+    let mut embedded: Vec<String> = NAMES.iter().map(|n| format!("{n}.json")).collect();
+    embedded.sort();
+    assert_eq!(shipped, embedded);
+}
+
+// ----- process behaviour -------------------------------------------------------------------
+
+#[test]
+fn a_closed_stdout_is_not_an_error() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_suregrasp"))
+        .args(["diagram", "push-stability", &example("octagon")])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+}
+
+#[test]
+fn help_and_version_exit_zero() {
+    for args in [vec!["--help"], vec!["--version"], vec!["query", "--help"]] {
+        let r = run(&args);
+        assert_eq!(r.code, 0, "{args:?}");
+        assert!(!r.stdout.is_empty());
+    }
+    let r = run(&["diagram", "--help"]);
+    assert!(r.stdout.contains("push-stability"));
+}
