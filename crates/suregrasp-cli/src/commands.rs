@@ -166,6 +166,10 @@ fn summary(part: &Part, diagram: &Diagram) -> Vec<String> {
                 )
             }
             Label::Rolls => format!("  rolls: area {area:.3} deg^2, delta {ranges}"),
+            Label::Grasp { plane1, plane2 } | Label::Wedged { plane1, plane2 } => format!(
+                "  {:?}-{:?}: final phi {:.3}, area {area:.3} deg^2, delta {ranges}",
+                plane1, plane2, r.final_phi
+            ),
         });
     }
     lines

@@ -17,6 +17,7 @@
 //! assert_eq!(d.locate(190.0, 0.0), Location::Outside);
 //! ```
 
+use crate::contact_pairs::Feature;
 use crate::numeric::{norm360, ANGLE_TOL_DEG};
 use crate::region::Region;
 use serde::Serialize;
@@ -27,6 +28,16 @@ use serde::Serialize;
 pub enum DiagramKind {
     /// One plane pushing (Figure 23).
     PushStability,
+    /// Squeezing with both planes touching at once: basins, seek lines, avoidance (Figure 42).
+    SeekAvoidance,
+    /// Plane #1 touches first, pushes for any time, then squeezes (Figure 44b).
+    OffsetGrasp,
+    /// Plane #2 touches first, in plane #1's coordinates (Figure 45b).
+    OffsetGraspPlane2,
+    /// Either plane may touch first (Figure 46): the intersection of the two offset diagrams.
+    SqueezeGrasp,
+    /// Plane #1 pushes until the part settles, then plane #2 closes (Figure 58).
+    PushGrasp,
 }
 
 impl DiagramKind {
@@ -34,6 +45,11 @@ impl DiagramKind {
     pub fn name(self) -> &'static str {
         match self {
             DiagramKind::PushStability => "push-stability",
+            DiagramKind::SeekAvoidance => "seek-avoidance",
+            DiagramKind::OffsetGrasp => "offset-grasp",
+            DiagramKind::OffsetGraspPlane2 => "offset-grasp-plane2",
+            DiagramKind::SqueezeGrasp => "squeeze-grasp",
+            DiagramKind::PushGrasp => "push-grasp",
         }
     }
 }
@@ -48,6 +64,21 @@ pub enum Label {
     },
     /// The part rolls forever: no edge is stable at this delta.
     Rolls,
+    /// Squeezing ends in this stable grasp (a seek line, Figure 37).
+    Grasp {
+        /// Feature flat against plane #1 (or touching it).
+        plane1: Feature,
+        /// Feature touching plane #2.
+        plane2: Feature,
+    },
+    /// Squeezing here wedges on two vertices with no edge flat (an avoidance region, Figure
+    /// 41): not a stable grasp.
+    Wedged {
+        /// Vertex on plane #1.
+        plane1: Feature,
+        /// Vertex on plane #2.
+        plane2: Feature,
+    },
 }
 
 /// A region with its label.
@@ -72,6 +103,12 @@ pub enum BoundaryKind {
     Convergent,
     /// The vertical end of a partially convergent edge (delta fixed during a move): dashed.
     Partial,
+    /// A seek line: a stable squeeze grasp (Figure 42, heavy dashed).
+    Seek,
+    /// The edge of a (V-V) avoidance region (Figure 41).
+    Avoidance,
+    /// The outline of a region of a combined diagram (Figures 44-46, 58).
+    Outline,
 }
 
 /// One drawn boundary segment, `[delta, phi]` end points with phi in `[0, 360]`.
@@ -170,6 +207,26 @@ impl Diagram {
         match self.locate(delta, phi) {
             Location::Inside(i) => self.regions[i].region.margin(delta, norm360(phi)),
             _ => 0.0,
+        }
+    }
+
+    /// A diagram whose boundaries are its regions' outlines (combined diagrams).
+    pub fn from_regions(
+        kind: DiagramKind,
+        alpha: f64,
+        regions: Vec<LabelledRegion>,
+        mut extra: Vec<Boundary>,
+    ) -> Diagram {
+        for r in &regions {
+            for (a, b) in r.region.outline() {
+                extra.extend(Boundary::wrapped(BoundaryKind::Outline, a, b));
+            }
+        }
+        Diagram {
+            kind,
+            alpha,
+            regions,
+            boundaries: extra,
         }
     }
 

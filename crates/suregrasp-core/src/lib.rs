@@ -30,8 +30,10 @@
 
 pub mod contact_pairs;
 pub mod diagram;
+pub mod grasp;
 pub mod numeric;
 pub mod part;
 pub mod push;
 pub mod region;
+pub mod squeeze;
 pub mod report;

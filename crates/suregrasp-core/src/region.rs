@@ -271,6 +271,246 @@ impl Region {
     }
 }
 
+/// Region algebra used to combine diagrams (Section IV "How Can We Include Pushing
+/// Information?"): all exact, by merging delta breakpoints and working strip by strip.
+impl Region {
+    /// The region shifted by `s` degrees in phi.
+    pub fn shifted(&self, s: f64) -> Region {
+        Region {
+            traps: self.traps.iter().map(|t| t.shifted(s)).collect(),
+            periodic: self.periodic,
+        }
+    }
+
+    /// The part with `a <= phi <= b` (unwrapped).
+    pub fn clip_phi(&self, a: f64, b: f64) -> Region {
+        Region::new(self.traps.iter().flat_map(|t| t.clip_phi(a, b)).collect())
+    }
+
+    /// Plane #2's view of the same moves in plane #1's coordinates (Figure 45): phi shifted by
+    /// 180 and delta reflected about 90.
+    pub fn plane2_to_plane1(&self) -> Region {
+        Region::new(
+            self.traps
+                .iter()
+                .map(|t| Trapezoid {
+                    d0: 180.0 - t.d1,
+                    d1: 180.0 - t.d0,
+                    lo0: t.lo1 + 180.0,
+                    lo1: t.lo0 + 180.0,
+                    hi0: t.hi1 + 180.0,
+                    hi1: t.hi0 + 180.0,
+                })
+                .collect(),
+        )
+    }
+
+    /// The smallest and largest phi of the region (unwrapped), or `None` if empty.
+    pub fn phi_range(&self) -> Option<(f64, f64)> {
+        let lo = self.traps.iter().map(|t| t.lo0.min(t.lo1)).reduce(f64::min)?;
+        let hi = self.traps.iter().map(|t| t.hi0.max(t.hi1)).reduce(f64::max)?;
+        Some((lo, hi))
+    }
+
+    /// Intersection with `other`; both must use the same phi branch.
+    pub fn intersect(&self, other: &Region) -> Region {
+        let mut out = Vec::new();
+        for (x0, x1, a, b) in strips(&self.traps, &other.traps) {
+            for ta in &a {
+                for tb in &b {
+                    intersect_slices(ta, tb, x0, x1, &mut out);
+                }
+            }
+        }
+        Region::new(coalesce(out))
+    }
+
+    /// Union of regions with disjoint interiors (e.g. neighbouring regions merged because
+    /// they share a label, Figure 58): pieces that touch along a common line are joined.
+    pub fn union_disjoint(parts: &[&Region]) -> Region {
+        let all: Vec<Trapezoid> = parts.iter().flat_map(|r| r.traps.iter().copied()).collect();
+        let mut out = Vec::new();
+        for (_, _, mut slices, _) in strips(&all, &[]) {
+            slices.sort_by(|p, q| (p.lo0 + p.lo1).total_cmp(&(q.lo0 + q.lo1)));
+            let mut cur: Option<Trapezoid> = None;
+            for s in slices {
+                cur = match cur {
+                    Some(c)
+                        if (s.lo0 - c.hi0).abs() <= ANGLE_TOL_DEG
+                            && (s.lo1 - c.hi1).abs() <= ANGLE_TOL_DEG =>
+                    {
+                        Some(Trapezoid {
+                            hi0: s.hi0,
+                            hi1: s.hi1,
+                            ..c
+                        })
+                    }
+                    Some(c) => {
+                        out.push(c);
+                        Some(s)
+                    }
+                    None => Some(s),
+                };
+            }
+            out.extend(cur);
+        }
+        Region::new(coalesce(out))
+    }
+}
+
+type Strip = (f64, f64, Vec<Trapezoid>, Vec<Trapezoid>);
+
+/// Cut two trapezoid sets at all their delta breakpoints; for each elementary strip, the
+/// slices of each set that cover it.
+fn strips(a: &[Trapezoid], b: &[Trapezoid]) -> Vec<Strip> {
+    let mut xs: Vec<f64> = a
+        .iter()
+        .chain(b.iter())
+        .flat_map(|t| [t.d0, t.d1])
+        .collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|p, q| (*p - *q).abs() <= ANGLE_TOL_DEG);
+    let mut sa = Active::new(a);
+    let mut sb = Active::new(b);
+    let mut out = Vec::new();
+    for w in xs.windows(2) {
+        let (x0, x1) = (w[0], w[1]);
+        if x1 - x0 <= ANGLE_TOL_DEG {
+            continue;
+        }
+        let (pa, pb) = (sa.slices(x0, x1), sb.slices(x0, x1));
+        if !pa.is_empty() || !pb.is_empty() {
+            out.push((x0, x1, pa, pb));
+        }
+    }
+    out
+}
+
+/// A sweep over delta keeping the trapezoids that span the current strip (cost per strip: the
+/// number of active trapezoids).
+struct Active<'a> {
+    set: &'a [Trapezoid],
+    by_start: Vec<usize>,
+    next: usize,
+    active: Vec<usize>,
+}
+
+impl<'a> Active<'a> {
+    fn new(set: &'a [Trapezoid]) -> Self {
+        let mut by_start: Vec<usize> = (0..set.len()).collect();
+        by_start.sort_by(|&i, &j| set[i].d0.total_cmp(&set[j].d0));
+        Active {
+            set,
+            by_start,
+            next: 0,
+            active: Vec::new(),
+        }
+    }
+    fn slices(&mut self, x0: f64, x1: f64) -> Vec<Trapezoid> {
+        while self.next < self.by_start.len()
+            && self.set[self.by_start[self.next]].d0 <= x0 + ANGLE_TOL_DEG
+        {
+            self.active.push(self.by_start[self.next]);
+            self.next += 1;
+        }
+        let set = self.set;
+        self.active.retain(|&i| set[i].d1 >= x1 - ANGLE_TOL_DEG);
+        self.active
+            .iter()
+            .map(|&i| {
+                let t = &set[i];
+                Trapezoid {
+                    d0: x0,
+                    d1: x1,
+                    lo0: t.lo(x0),
+                    lo1: t.lo(x1),
+                    hi0: t.hi(x0),
+                    hi1: t.hi(x1),
+                }
+            })
+            .collect()
+    }
+}
+
+/// Intersection of two trapezoids over the same strip `[x0, x1]`, cut where their sides cross.
+fn intersect_slices(a: &Trapezoid, b: &Trapezoid, x0: f64, x1: f64, out: &mut Vec<Trapezoid>) {
+    let mut cuts = vec![x0, x1];
+    let lines = [
+        (a.lo0, a.lo1),
+        (b.lo0, b.lo1),
+        (a.hi0, a.hi1),
+        (b.hi0, b.hi1),
+    ];
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let (p, q) = (lines[i], lines[j]);
+            let (f0, f1) = (p.0 - q.0, p.1 - q.1);
+            if f0 * f1 < 0.0 {
+                cuts.push(x0 + f0 / (f0 - f1) * (x1 - x0));
+            }
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    let at = |l: (f64, f64), x: f64| l.0 + (l.1 - l.0) * (x - x0) / (x1 - x0);
+    for w in cuts.windows(2) {
+        let (u0, u1) = (w[0], w[1]);
+        if u1 - u0 <= ANGLE_TOL_DEG {
+            continue;
+        }
+        let lo0 = at(lines[0], u0).max(at(lines[1], u0));
+        let lo1 = at(lines[0], u1).max(at(lines[1], u1));
+        let hi0 = at(lines[2], u0).min(at(lines[3], u0));
+        let hi1 = at(lines[2], u1).min(at(lines[3], u1));
+        if hi0 >= lo0 - ANGLE_TOL_DEG
+            && hi1 >= lo1 - ANGLE_TOL_DEG
+            && (hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG)
+        {
+            out.push(Trapezoid {
+                d0: u0,
+                d1: u1,
+                lo0,
+                lo1,
+                hi0: hi0.max(lo0),
+                hi1: hi1.max(lo1),
+            });
+        }
+    }
+}
+
+/// Join consecutive trapezoids that continue each other along straight sides.
+fn coalesce(mut v: Vec<Trapezoid>) -> Vec<Trapezoid> {
+    v.sort_by(|p, q| p.d0.total_cmp(&q.d0).then(p.lo0.total_cmp(&q.lo0)));
+    let mut out: Vec<Trapezoid> = Vec::with_capacity(v.len());
+    let mut open: Vec<usize> = Vec::new(); // indices in out ending at the current delta
+    for t in v {
+        let cont = open.iter().copied().find(|&i| {
+            let c = &out[i];
+            (c.d1 - t.d0).abs() <= ANGLE_TOL_DEG
+                && (c.lo1 - t.lo0).abs() <= ANGLE_TOL_DEG
+                && (c.hi1 - t.hi0).abs() <= ANGLE_TOL_DEG
+                && collinear(c.d0, c.lo0, c.d1, c.lo1, t.d1, t.lo1)
+                && collinear(c.d0, c.hi0, c.d1, c.hi1, t.d1, t.hi1)
+        });
+        match cont {
+            Some(i) => {
+                out[i].d1 = t.d1;
+                out[i].lo1 = t.lo1;
+                out[i].hi1 = t.hi1;
+            }
+            None => {
+                out.push(t);
+                open.push(out.len() - 1);
+            }
+        }
+        open.retain(|&i| out[i].d1 >= t.d0 - ANGLE_TOL_DEG);
+    }
+    out
+}
+
+fn collinear(x0: f64, y0: f64, x1: f64, y1: f64, x2: f64, y2: f64) -> bool {
+    ((x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1)).abs() <= ANGLE_TOL_DEG * (x2 - x0).max(1.0)
+}
+
 /// The counter-clockwise outline of delta-contiguous, overlapping trapezoids.
 fn outline_of_run(run: &[Trapezoid]) -> Vec<[f64; 2]> {
     let mut pts: Vec<[f64; 2]> = Vec::new();

@@ -17,6 +17,7 @@
 //! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(1));
 //! ```
 
+use crate::contact_pairs::Feature;
 use crate::diagram::{Boundary, Diagram, Label, Location};
 use crate::part::Part;
 use serde::Serialize;
@@ -50,6 +51,16 @@ impl FeatureRef {
         FeatureRef::Edge {
             edge: Part::edge_label(edge),
             input: part.edge_input(edge),
+        }
+    }
+    /// The JSON form of a 0-based feature.
+    pub fn of(part: &Part, f: Feature) -> FeatureRef {
+        match f {
+            Feature::Edge(k) => FeatureRef::edge_of(part, k),
+            Feature::Vertex(i) => FeatureRef::Vertex {
+                vertex: i + 1,
+                input: part.input_index(i),
+            },
         }
     }
     /// The 1-based edge label, if an edge.
@@ -126,6 +137,22 @@ pub enum LabelReport {
         /// Always true.
         rolls: bool,
     },
+    /// A stable grasp: the features against plane #1 and plane #2.
+    Grasp {
+        /// Feature on plane #1.
+        plane1: FeatureRef,
+        /// Feature on plane #2.
+        plane2: FeatureRef,
+    },
+    /// A (V-V) wedge with no edge flat (avoidance region).
+    Wedged {
+        /// Always true.
+        wedged: bool,
+        /// Vertex on plane #1.
+        plane1: FeatureRef,
+        /// Vertex on plane #2.
+        plane2: FeatureRef,
+    },
 }
 
 impl LabelReport {
@@ -134,6 +161,15 @@ impl LabelReport {
         match label {
             Label::Edge { edge } => LabelReport::Feature(FeatureRef::edge_of(part, edge)),
             Label::Rolls => LabelReport::Rolls { rolls: true },
+            Label::Grasp { plane1, plane2 } => LabelReport::Grasp {
+                plane1: FeatureRef::of(part, plane1),
+                plane2: FeatureRef::of(part, plane2),
+            },
+            Label::Wedged { plane1, plane2 } => LabelReport::Wedged {
+                wedged: true,
+                plane1: FeatureRef::of(part, plane1),
+                plane2: FeatureRef::of(part, plane2),
+            },
         }
     }
 }
@@ -197,6 +233,9 @@ pub struct OutcomeReport {
     /// Feature flat against plane #1.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub plane1: Option<FeatureRef>,
+    /// Feature touching plane #2 (squeezing motions).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plane2: Option<FeatureRef>,
 }
 
 /// The answer to "what happens if I move like this?".
@@ -221,8 +260,20 @@ pub struct QueryReport {
 
 /// Answer a push query on a computed push-stability diagram.
 pub fn query_push(part: &Part, diagram: &Diagram, phi: f64, delta: f64) -> QueryReport {
+    query(part, diagram, "push", phi, delta)
+}
+
+/// Answer a query for `motion` (`push`, `squeeze`, `offset`, `offset2`, `push-grasp`) on the
+/// diagram that describes it.
+pub fn query(
+    part: &Part,
+    diagram: &Diagram,
+    motion: &'static str,
+    phi: f64,
+    delta: f64,
+) -> QueryReport {
     let mut q = QueryReport {
-        motion: "push",
+        motion,
         phi,
         delta,
         guaranteed: false,
@@ -240,7 +291,20 @@ pub fn query_push(part: &Part, diagram: &Diagram, phi: f64, delta: f64) -> Query
                 q.outcome = Some(OutcomeReport {
                     final_phi: r.final_phi,
                     plane1: Some(FeatureRef::edge_of(part, edge)),
+                    plane2: None,
                 })
+            }
+            Label::Grasp { plane1, plane2 } => {
+                q.outcome = Some(OutcomeReport {
+                    final_phi: r.final_phi,
+                    plane1: Some(FeatureRef::of(part, plane1)),
+                    plane2: Some(FeatureRef::of(part, plane2)),
+                })
+            }
+            Label::Wedged { .. } => {
+                // A certain (V-V) wedge is not a grasp: report it as not guaranteed.
+                q.guaranteed = false;
+                q.margin_deg = 0.0;
             }
         }
     }

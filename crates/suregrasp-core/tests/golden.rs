@@ -21,6 +21,8 @@ fn dump(part: &Part, d: &Diagram) -> String {
         let name = match r.label {
             Label::Edge { edge } => format!("e{}", edge + 1),
             Label::Rolls => "rolls".to_string(),
+            Label::Grasp { plane1, plane2 } => format!("grasp {plane1:?}-{plane2:?}"),
+            Label::Wedged { plane1, plane2 } => format!("wedged {plane1:?}-{plane2:?}"),
         };
         s += &format!("region {name} area {}\n", r6(r.region.area()));
         for t in r.region.trapezoids() {

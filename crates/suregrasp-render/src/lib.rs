@@ -113,7 +113,7 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
         .iter()
         .filter_map(|r| match r.label {
             Label::Edge { edge } => Some(edge),
-            Label::Rolls => None,
+            _ => None,
         })
         .collect();
     let title = format!(
@@ -208,6 +208,15 @@ fn label_name(label: Label) -> String {
     match label {
         Label::Edge { edge } => format!("e{}", Part::edge_label(edge)),
         Label::Rolls => "rolls".to_string(),
+        Label::Grasp { plane1, plane2 } => format!("({},{})", feature_name(plane1), feature_name(plane2)),
+        Label::Wedged { .. } => "wedged".to_string(),
+    }
+}
+
+fn feature_name(f: suregrasp_core::contact_pairs::Feature) -> String {
+    match f {
+        suregrasp_core::contact_pairs::Feature::Edge(k) => format!("e{}", k + 1),
+        suregrasp_core::contact_pairs::Feature::Vertex(i) => format!("V{}", i + 1),
     }
 }
 
@@ -264,6 +273,22 @@ fn regions(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
                 "url(#sg-rolls-hatch)".to_string(),
                 "none".to_string(),
                 "rolls: no edge is stable at these deltas; the part rolls forever".to_string(),
+            ),
+            Label::Grasp { plane1, .. } => {
+                let k = match plane1 {
+                    suregrasp_core::contact_pairs::Feature::Edge(k)
+                    | suregrasp_core::contact_pairs::Feature::Vertex(k) => k % colours.len(),
+                };
+                (
+                    colours[k].fill.clone(),
+                    colours[k].fill.clone(),
+                    format!("{}: squeezing ends in this grasp, φ = {:.2}°", label_name(r.label), r.final_phi),
+                )
+            }
+            Label::Wedged { .. } => (
+                "url(#sg-rolls-hatch)".to_string(),
+                "none".to_string(),
+                "wedged: squeezing sticks on two vertices (avoidance region)".to_string(),
             ),
         };
         g = g.add(
@@ -358,6 +383,13 @@ fn boundaries(bs: &[Boundary]) -> Group {
                     .set("class", "boundary partial")
                     .set("stroke-width", 1.8)
                     .set("stroke-dasharray", "7 4"),
+                BoundaryKind::Seek => path
+                    .set("class", "boundary seek")
+                    .set("stroke-width", 2.4)
+                    .set("stroke-dasharray", "10 5"),
+                BoundaryKind::Avoidance | BoundaryKind::Outline => path
+                    .set("class", "boundary outline")
+                    .set("stroke-width", 1.2),
             });
         }
     }
@@ -402,7 +434,7 @@ fn region_labels(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Grou
         };
         let colour = match label {
             Label::Edge { edge } => colours[*edge].text.as_str(),
-            Label::Rolls => NEUTRAL_TEXT,
+            _ => NEUTRAL_TEXT,
         };
         g = g.add(
             centred_text(c, &name, REGION_LABEL_SIZE)

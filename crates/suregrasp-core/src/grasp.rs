@@ -1,0 +1,319 @@
+//! Combining pushing and squeezing: the offset-grasp, squeeze-grasp and push-grasp diagrams
+//! (Sections IV "How Can We Include Pushing Information?" and V; Figures 44-46, 58).
+//!
+//! * **Offset-grasp, plane #1 first (Figure 44b).** Plane #1 pushes for an unknown time, so
+//!   plane #2 may arrive at any orientation along the pushing trajectory, from the start phi to
+//!   the edge-flat line `xi_k` where the push settles. A move is guaranteed iff that whole
+//!   trajectory lies in one squeeze basin; since the basin is an interval holding `xi_k`, that
+//!   is iff the start lies in the basin of `xi_k`. So the region is the push-stability region of
+//!   `e_k` clipped to the horizontal band of that basin, labelled with the basin's seek line.
+//!   Starts where the part rolls forever are rejected (the rolling part passes every basin
+//!   boundary).
+//! * **Plane #2 first (Figure 45b).** The same diagram in plane #2's own coordinates, mapped to
+//!   plane #1's: phi shifted by 180, delta reflected about 90, the pair's features swapped.
+//! * **Squeeze-grasp (Figure 46).** The intersection, label by label, of the two.
+//! * **Push-grasp (Figure 58).** Each push-stability region of `e_k`, labelled with the seek
+//!   line that squeezing from `phi = xi_k` reaches; regions with equal labels merged.
+//!
+//! Regions of one label are kept in the canonical phi branch of their basin, so labels can be
+//! intersected and merged exactly.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::{part::Part, grasp::squeeze_grasp, diagram::{Label, Location}, contact_pairs::Feature};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
+//! let d = squeeze_grasp(&tri);
+//! // Squeezing straight with plane #1 near e1 grasps e1 against V3 (Figure 2).
+//! let Location::Inside(i) = d.locate(90.0, 10.0) else { panic!() };
+//! assert_eq!(d.regions[i].label, Label::Grasp { plane1: Feature::Edge(0), plane2: Feature::Vertex(2) });
+//! ```
+
+use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
+use crate::numeric::norm360;
+use crate::part::Part;
+use crate::push::push_stability;
+use crate::region::Region;
+use crate::squeeze::{seek_avoidance, Seek, SeekAvoidance};
+
+/// Everything the combined diagrams are built from, computed once.
+pub struct Analysis {
+    /// The push-stability diagram (plane #1).
+    pub push: Diagram,
+    /// Seek lines, avoidance regions, basins.
+    pub squeeze: SeekAvoidance,
+}
+
+impl Analysis {
+    /// Analyse `part`.
+    pub fn new(part: &Part) -> Analysis {
+        Analysis {
+            push: push_stability(part),
+            squeeze: seek_avoidance(part),
+        }
+    }
+}
+
+fn grasp_label(s: &Seek) -> Label {
+    Label::Grasp {
+        plane1: s.pair.plane1,
+        plane2: s.pair.plane2,
+    }
+}
+
+/// Seek lines as drawn boundaries.
+fn seek_lines(sa: &SeekAvoidance) -> Vec<Boundary> {
+    sa.seeks
+        .iter()
+        .flat_map(|s| Boundary::wrapped(BoundaryKind::Seek, [0.0, s.phi], [180.0, s.phi]))
+        .collect()
+}
+
+/// The seek/avoidance diagram (Figure 42): basins as horizontal bands labelled with their
+/// grasp, avoidance regions labelled [`Label::Wedged`].
+pub fn seek_avoidance_diagram(part: &Part) -> Diagram {
+    let sa = seek_avoidance(part);
+    let band = |lo: f64, hi: f64| {
+        Region::new(vec![crate::region::Trapezoid {
+            d0: 0.0,
+            d1: 180.0,
+            lo0: lo,
+            lo1: lo,
+            hi0: hi,
+            hi1: hi,
+        }])
+    };
+    let mut regions: Vec<LabelledRegion> = sa
+        .basins
+        .iter()
+        .map(|b| {
+            let s = &sa.seeks[b.seek];
+            LabelledRegion {
+                label: grasp_label(s),
+                final_phi: norm360(s.phi),
+                region: band(b.lo, b.hi),
+            }
+        })
+        .collect();
+    let mut extra = seek_lines(&sa);
+    for a in &sa.avoidances {
+        regions.push(LabelledRegion {
+            label: Label::Wedged {
+                plane1: a.pair.plane1,
+                plane2: a.pair.plane2,
+            },
+            final_phi: f64::NAN,
+            region: band(a.lo, a.hi),
+        });
+        for phi in [a.lo, a.hi] {
+            extra.extend(Boundary::wrapped(
+                BoundaryKind::Avoidance,
+                [0.0, phi],
+                [180.0, phi],
+            ));
+        }
+    }
+    Diagram {
+        kind: DiagramKind::SeekAvoidance,
+        alpha: part.alpha(),
+        regions,
+        boundaries: extra,
+    }
+}
+
+/// Group `(seek index, region)` pieces by seek line, merging each group.
+fn merge_by_seek(sa: &SeekAvoidance, pieces: Vec<(usize, Region)>) -> Vec<LabelledRegion> {
+    let mut by: std::collections::BTreeMap<usize, Vec<Region>> = Default::default();
+    for (s, r) in pieces {
+        if !r.is_empty() {
+            by.entry(s).or_default().push(r);
+        }
+    }
+    by.into_iter()
+        .map(|(s, rs)| {
+            let refs: Vec<&Region> = rs.iter().collect();
+            LabelledRegion {
+                label: grasp_label(&sa.seeks[s]),
+                final_phi: norm360(sa.seeks[s].phi),
+                region: Region::union_disjoint(&refs),
+            }
+        })
+        .filter(|r| !r.region.is_empty())
+        .collect()
+}
+
+/// Per seek line, the plane #1-first region in the canonical branch of its basin.
+fn offset_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
+    let sa = &a.squeeze;
+    let mut out = Vec::new();
+    for r in &a.push.regions {
+        let Label::Edge { edge } = r.label else {
+            continue; // rolling forever crosses every basin boundary
+        };
+        let xi = part.xi(edge);
+        let Some(b) = sa.basin_of(xi) else { continue };
+        let basin = &sa.basins[b];
+        let (lo, hi) = basin.around(xi);
+        let clipped = r.region.clip_phi(lo, hi).shifted(basin.lo - lo);
+        out.push((basin.seek, clipped));
+    }
+    out
+}
+
+/// The offset-grasp diagram, plane #1 touching first (Figure 44b).
+pub fn offset_grasp(part: &Part) -> Diagram {
+    offset_grasp_with(part, &Analysis::new(part))
+}
+
+/// [`offset_grasp`] from a precomputed analysis.
+pub fn offset_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+    let regions = merge_by_seek(&a.squeeze, offset_pieces(part, a));
+    Diagram::from_regions(
+        DiagramKind::OffsetGrasp,
+        part.alpha(),
+        regions,
+        seek_lines(&a.squeeze),
+    )
+}
+
+/// The seek line with plane roles swapped, in plane #1 coordinates (the same grasp seen with
+/// the planes exchanged: phi + 180).
+fn swapped_seek(sa: &SeekAvoidance, s: usize) -> Option<usize> {
+    let seek = &sa.seeks[s];
+    let target = norm360(seek.phi + 180.0);
+    sa.seeks.iter().position(|t| {
+        t.pair.plane1 == seek.pair.plane2
+            && t.pair.plane2 == seek.pair.plane1
+            && crate::numeric::norm180(t.phi - target).abs() <= 1e-6
+    })
+}
+
+/// Per seek line (plane #1 coordinates), the plane #2-first region in the canonical branch of
+/// its basin.
+fn offset2_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
+    let sa = &a.squeeze;
+    offset_pieces(part, a)
+        .into_iter()
+        .filter_map(|(s, r)| {
+            let t = swapped_seek(sa, s)?;
+            let moved = r.plane2_to_plane1();
+            let basin = &sa.basins[t];
+            let (plo, phi) = moved.phi_range()?;
+            let m = ((0.5 * (plo + phi) - 0.5 * (basin.lo + basin.hi)) / 360.0).round() * 360.0;
+            Some((t, moved.shifted(-m)))
+        })
+        .collect()
+}
+
+/// The offset-grasp diagram with plane #2 touching first, in plane #1's coordinates (Figure
+/// 45b).
+pub fn offset_grasp_plane2(part: &Part) -> Diagram {
+    offset_grasp_plane2_with(part, &Analysis::new(part))
+}
+
+/// [`offset_grasp_plane2`] from a precomputed analysis.
+pub fn offset_grasp_plane2_with(part: &Part, a: &Analysis) -> Diagram {
+    let regions = merge_by_seek(&a.squeeze, offset2_pieces(part, a));
+    Diagram::from_regions(
+        DiagramKind::OffsetGraspPlane2,
+        part.alpha(),
+        regions,
+        seek_lines(&a.squeeze),
+    )
+}
+
+/// The squeeze-grasp diagram (Figure 46): moves guaranteed whichever plane touches first.
+pub fn squeeze_grasp(part: &Part) -> Diagram {
+    squeeze_grasp_with(part, &Analysis::new(part))
+}
+
+/// [`squeeze_grasp`] from a precomputed analysis.
+pub fn squeeze_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+    let sa = &a.squeeze;
+    let one = merge_by_seek(sa, offset_pieces(part, a));
+    let two = merge_by_seek(sa, offset2_pieces(part, a));
+    let mut regions = Vec::new();
+    for r1 in &one {
+        if let Some(r2) = two.iter().find(|r2| r2.label == r1.label) {
+            let region = r1.region.intersect(&r2.region);
+            if !region.is_empty() {
+                regions.push(LabelledRegion {
+                    label: r1.label,
+                    final_phi: r1.final_phi,
+                    region,
+                });
+            }
+        }
+    }
+    Diagram::from_regions(
+        DiagramKind::SqueezeGrasp,
+        part.alpha(),
+        regions,
+        seek_lines(sa),
+    )
+}
+
+/// The push-grasp diagram (Figure 58): push until settled, then squeeze.
+pub fn push_grasp(part: &Part) -> Diagram {
+    push_grasp_with(part, &Analysis::new(part))
+}
+
+/// [`push_grasp`] from a precomputed analysis.
+pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+    let sa = &a.squeeze;
+    let mut pieces = Vec::new();
+    for r in &a.push.regions {
+        let Label::Edge { edge } = r.label else {
+            continue;
+        };
+        let xi = part.xi(edge);
+        let Some(b) = sa.basin_of(xi) else { continue };
+        let basin = &sa.basins[b];
+        let (lo, _) = basin.around(xi);
+        // Keep the region in its own branch relative to the basin's canonical one.
+        pieces.push((basin.seek, r.region.shifted(basin.lo - lo)));
+    }
+    let regions = merge_by_seek(sa, pieces);
+    Diagram::from_regions(DiagramKind::PushGrasp, part.alpha(), regions, Vec::new())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn triangle() -> Part {
+        Part::new(
+            "t",
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        )
+        .unwrap()
+        .0
+    }
+
+    #[test]
+    fn squeeze_grasp_is_inside_both_offset_diagrams() {
+        let p = triangle();
+        let a = Analysis::new(&p);
+        let s = squeeze_grasp_with(&p, &a);
+        let o1 = offset_grasp_with(&p, &a);
+        let o2 = offset_grasp_plane2_with(&p, &a);
+        assert!(!s.regions.is_empty());
+        for r in &s.regions {
+            let a1 = o1.area_of(r.label);
+            let a2 = o2.area_of(r.label);
+            assert!(r.region.area() <= a1.min(a2) + 1e-6);
+        }
+    }
+
+    #[test]
+    fn push_grasp_covers_only_settling_pushes() {
+        let p = triangle();
+        let a = Analysis::new(&p);
+        let pg = push_grasp_with(&p, &a);
+        let total: f64 = pg.regions.iter().map(|r| r.region.area()).sum();
+        assert!(total <= 180.0 * 360.0 + 1e-6);
+        assert!(total > 0.0);
+    }
+}
