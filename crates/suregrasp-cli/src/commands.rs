@@ -3,7 +3,9 @@
 use crate::examples::{self, EXAMPLES};
 use crate::output::{write_all, Out};
 use crate::QueryArgs;
-use crate::{partfile, BadInput, DemoArgs, DiagramArgs, DiagramKindArg, Motion, PartsArgs};
+use crate::{
+    partfile, BadInput, DemoArgs, DiagramArgs, DiagramKindArg, Motion, PartsArgs, PlanArgs,
+};
 use anyhow::{anyhow, Context, Result};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,7 +14,8 @@ use suregrasp_core::numeric::ANGLE_TOL_DEG;
 use suregrasp_core::part::{Part, PartError};
 use suregrasp_core::push::push_stability;
 use suregrasp_core::region::Region;
-use suregrasp_core::report::{query_push, DiagramReport};
+use suregrasp_core::report::{self, DiagramReport, FeatureRef};
+use suregrasp_core::{grasp, plan as planner};
 
 fn bad(msg: String) -> anyhow::Error {
     anyhow::Error::new(BadInput(msg))
@@ -62,6 +65,11 @@ fn build(label: &str, stem: &str, text: &str, mu: Option<f64>) -> Result<Part> {
 fn compute(kind: DiagramKindArg, part: &Part) -> Diagram {
     match kind {
         DiagramKindArg::PushStability => push_stability(part),
+        DiagramKindArg::SeekAvoidance => grasp::seek_avoidance_diagram(part),
+        DiagramKindArg::OffsetGrasp => grasp::offset_grasp(part),
+        DiagramKindArg::OffsetGraspPlane2 => grasp::offset_grasp_plane2(part),
+        DiagramKindArg::SqueezeGrasp => grasp::squeeze_grasp(part),
+        DiagramKindArg::PushGrasp => grasp::push_grasp(part),
     }
 }
 
@@ -166,9 +174,14 @@ fn summary(part: &Part, diagram: &Diagram) -> Vec<String> {
                 )
             }
             Label::Rolls => format!("  rolls: area {area:.3} deg^2, delta {ranges}"),
-            Label::Grasp { plane1, plane2 } | Label::Wedged { plane1, plane2 } => format!(
-                "  {:?}-{:?}: final phi {:.3}, area {area:.3} deg^2, delta {ranges}",
-                plane1, plane2, r.final_phi
+            Label::Grasp { .. } => format!(
+                "  {}: final phi {:.3}, area {area:.3} deg^2, delta {ranges}",
+                label_text(part, r.label),
+                r.final_phi
+            ),
+            Label::Wedged { .. } => format!(
+                "  {} (V-V wedge, avoid): area {area:.3} deg^2",
+                label_text(part, r.label)
             ),
         });
     }
@@ -181,41 +194,84 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let delta = check_angle("--delta", a.delta)?;
     let mu = check_mu(a.mu)?;
     let part = load_part(&a.part, mu)?;
-    let line = match a.motion {
-        Motion::Push => {
-            let diagram = push_stability(&part);
-            serde_json::to_string(&query_push(&part, &diagram, phi, delta))
-                .context("cannot serialize the answer")?
-        }
+    let (name, kind) = match a.motion {
+        Motion::Push => ("push", DiagramKindArg::PushStability),
+        Motion::Squeeze => ("squeeze", DiagramKindArg::SqueezeGrasp),
+        Motion::Offset => ("offset", DiagramKindArg::OffsetGrasp),
+        Motion::Offset2 => ("offset2", DiagramKindArg::OffsetGraspPlane2),
+        Motion::PushGrasp => ("push-grasp", DiagramKindArg::PushGrasp),
     };
+    let diagram = compute(kind, &part);
+    let line = serde_json::to_string(&report::query(&part, &diagram, name, phi, delta))
+        .context("cannot serialize the answer")?;
     out.line(&line)?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// `suregrasp demo [--out DIR]`.
+/// `suregrasp demo [--out DIR]`: `plan` for every built-in example part.
 pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
     let mut failed = 0;
     let mut total = 0;
     for e in EXAMPLES {
-        let docs = build(&examples::label(e), e.name, e.text, None).and_then(|part| {
-            let diagram = compute(DiagramKindArg::PushStability, &part);
-            let stem = format!("{}-{}", part.name(), diagram.kind.name());
-            documents(&part, &diagram).map(|d| (stem, d))
-        });
-        let (stem, (svg, json)) = match docs {
-            Ok(d) => d,
+        match build(&examples::label(e), e.name, e.text, None) {
+            Ok(part) => {
+                let (f, t) = plan_part(&part, &a.out, out)?;
+                failed += f;
+                total += t;
+            }
             Err(err) => {
                 eprintln!("error: {err:#}");
-                failed += 2;
-                total += 2;
-                continue;
+                failed += 1;
+                total += 1;
             }
-        };
+        }
+    }
+    finish(failed, total)
+}
+
+/// `suregrasp plan PART [--out DIR] [--mu X]`.
+pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
+    let mu = check_mu(a.mu)?;
+    let part = load_part(&a.part, mu)?;
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
+    let (failed, total) = plan_part(&part, &a.out, out)?;
+    finish(failed, total)
+}
+
+/// The 1-based, input-indexed text of a label, e.g. `(e1,V3) [e1 = input 0-1, V3 = input 2]`.
+fn label_text(part: &Part, label: Label) -> String {
+    let f = |x: suregrasp_core::contact_pairs::Feature| match FeatureRef::of(part, x) {
+        FeatureRef::Edge { edge, input } => (
+            format!("e{edge}"),
+            format!("e{edge} = input {}-{}", input[0], input[1]),
+        ),
+        FeatureRef::Vertex { vertex, input } => {
+            (format!("V{vertex}"), format!("V{vertex} = input {input}"))
+        }
+    };
+    match label {
+        Label::Grasp { plane1, plane2 } | Label::Wedged { plane1, plane2 } => {
+            let ((a, an), (b, bn)) = (f(plane1), f(plane2));
+            format!("({a},{b}) [{an}, {bn}]")
+        }
+        Label::Edge { edge } => format!("e{}", edge + 1),
+        Label::Rolls => "rolls".into(),
+    }
+}
+
+/// Write every diagram of `part` into `dir` and print the plan. Returns (failed, total) files.
+fn plan_part(part: &Part, dir: &Path, out: &mut Out) -> Result<(usize, usize)> {
+    let p = planner::plan(part);
+    let (mut failed, mut total) = (0, 0);
+    for d in &p.diagrams {
+        let (svg, json) = documents(part, d)?;
+        let stem = format!("{}-{}", part.name(), d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             total += 1;
-            let path = a.out.join(format!("{stem}.{ext}"));
+            let path = dir.join(format!("{stem}.{ext}"));
             match write_all(&[(path.clone(), text)]) {
                 Ok(()) => out.line(&format!("wrote {}", path.display()))?,
                 Err(err) => {
@@ -225,7 +281,36 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             }
         }
     }
-    finish(failed, total)
+    out.line(&format!(
+        "{}: {} edges, mu {} (friction angle {:.3} deg)",
+        part.name(),
+        part.len(),
+        part.mu(),
+        part.alpha()
+    ))?;
+    for g in &p.grasp_types {
+        if g.candidates.is_empty() {
+            out.line(&format!("  {}: no guaranteed move", g.kind))?;
+            continue;
+        }
+        out.line(&format!(
+            "  {}: {} reachable grasp(s), best first",
+            g.kind,
+            g.candidates.len()
+        ))?;
+        for c in &g.candidates {
+            out.line(&format!(
+                "    {}: final phi {:.3}, area {:.1} deg^2; best move delta {:.2} phi {:.2}, margin {:.2} deg",
+                label_text(part, c.label),
+                c.final_phi,
+                c.area_deg2,
+                c.delta,
+                c.phi,
+                c.margin_deg
+            ))?;
+        }
+    }
+    Ok((failed, total))
 }
 
 fn finish(failed: usize, total: usize) -> Result<ExitCode> {

@@ -42,7 +42,10 @@ enum Command {
     Diagram(DiagramArgs),
     /// Tell what one motion does to a part (one line of JSON).
     Query(QueryArgs),
-    /// Write the diagrams of every built-in example part into a directory.
+    /// The main job: every diagram of a part into a directory, and the best move of every
+    /// guaranteed grasp on stdout.
+    Plan(PlanArgs),
+    /// Run `plan` on every built-in example part, into one directory.
     Demo(DemoArgs),
     /// List the built-in example parts, or copy their files out.
     Parts(PartsArgs),
@@ -53,6 +56,16 @@ enum Command {
 pub enum DiagramKindArg {
     /// One plane pushing the part (Brost's Figure 23).
     PushStability,
+    /// Both planes touching at once: seek lines, avoidance regions, basins (Figure 42).
+    SeekAvoidance,
+    /// Plane #1 touches first, then squeezes (Figure 44b).
+    OffsetGrasp,
+    /// Plane #2 touches first, in plane #1's coordinates (Figure 45b).
+    OffsetGraspPlane2,
+    /// Either plane may touch first (Figure 46).
+    SqueezeGrasp,
+    /// Plane #1 pushes until the part settles, then plane #2 closes (Figure 58).
+    PushGrasp,
 }
 
 /// Which motion a query asks about.
@@ -60,6 +73,14 @@ pub enum DiagramKindArg {
 pub enum Motion {
     /// One plane pushing the part.
     Push,
+    /// Two planes squeezing; either may touch first.
+    Squeeze,
+    /// Two planes squeezing; plane #1 touches first.
+    Offset,
+    /// Two planes squeezing; plane #2 touches first.
+    Offset2,
+    /// Plane #1 pushes until the part settles, then plane #2 closes.
+    PushGrasp,
 }
 
 #[derive(Args, Debug)]
@@ -100,6 +121,18 @@ pub struct QueryArgs {
 }
 
 #[derive(Args, Debug)]
+pub struct PlanArgs {
+    /// The part file (JSON).
+    pub part: PathBuf,
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
+    pub out: PathBuf,
+    /// Finger-part friction coefficient, replacing the file's "mu".
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+}
+
+#[derive(Args, Debug)]
 pub struct DemoArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
@@ -128,6 +161,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Diagram(a) => commands::diagram(&a, &mut out),
         Command::Query(a) => commands::query(&a, &mut out),
+        Command::Plan(a) => commands::plan(&a, &mut out),
         Command::Demo(a) => commands::demo(&a, &mut out),
         Command::Parts(a) => commands::parts(&a, &mut out),
     };

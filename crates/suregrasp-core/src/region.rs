@@ -307,8 +307,16 @@ impl Region {
 
     /// The smallest and largest phi of the region (unwrapped), or `None` if empty.
     pub fn phi_range(&self) -> Option<(f64, f64)> {
-        let lo = self.traps.iter().map(|t| t.lo0.min(t.lo1)).reduce(f64::min)?;
-        let hi = self.traps.iter().map(|t| t.hi0.max(t.hi1)).reduce(f64::max)?;
+        let lo = self
+            .traps
+            .iter()
+            .map(|t| t.lo0.min(t.lo1))
+            .reduce(f64::min)?;
+        let hi = self
+            .traps
+            .iter()
+            .map(|t| t.hi0.max(t.hi1))
+            .reduce(f64::max)?;
         Some((lo, hi))
     }
 
@@ -356,6 +364,150 @@ impl Region {
         }
         Region::new(coalesce(out))
     }
+}
+
+impl Region {
+    /// The move with the largest margin, and that margin: the centre of the largest
+    /// axis-aligned square (max-norm ball) inside the region.
+    ///
+    /// Each trapezoid's own largest square is found exactly (a 3-variable linear program,
+    /// solved by enumerating its vertices); the best of those centres is then moved by a
+    /// deterministic pattern search on the exact region margin, which lets the square grow
+    /// across trapezoid cuts. The returned margin is exact for the returned point; the point is
+    /// a local optimum, which is the global one unless the region has several separate wide
+    /// parts of nearly equal size.
+    pub fn best_move(&self) -> Option<([f64; 2], f64)> {
+        let mut best: Option<([f64; 2], f64)> = None;
+        let mut cands: Vec<([f64; 2], f64)> = self
+            .traps
+            .iter()
+            .filter_map(largest_square)
+            .map(|(c, _)| (c, self.margin(c[0], c[1])))
+            .collect();
+        cands.sort_by(|a, b| b.1.total_cmp(&a.1));
+        for (c, m) in cands.into_iter().take(4) {
+            let (c, m) = self.improve(c, m);
+            let c = self.toward_natural(c, m);
+            if best.is_none_or(|b| m > b.1) {
+                best = Some((c, m));
+            }
+        }
+        best
+    }
+
+    /// Among centres with the same margin, prefer the one nearest the "natural" push
+    /// `delta = 90` (Figure 8): slide toward it while the margin does not drop.
+    fn toward_natural(&self, c: [f64; 2], m: f64) -> [f64; 2] {
+        let ok = |d: f64| self.trap_at(d, c[1]).is_some() && self.margin(d, c[1]) >= m - 1e-9;
+        if ok(90.0) {
+            return [90.0, c[1]];
+        }
+        // Bisect for the point nearest 90 on the way there that keeps the margin.
+        let (mut good, mut bad) = (c[0], 90.0);
+        for _ in 0..50 {
+            let mid = 0.5 * (good + bad);
+            if ok(mid) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        [good, c[1]]
+    }
+
+    fn improve(&self, mut c: [f64; 2], mut m: f64) -> ([f64; 2], f64) {
+        let mut step = (m * 0.5).max(1e-3);
+        let dirs = [
+            [1.0, 0.0],
+            [-1.0, 0.0],
+            [0.0, 1.0],
+            [0.0, -1.0],
+            [1.0, 1.0],
+            [-1.0, -1.0],
+            [1.0, -1.0],
+            [-1.0, 1.0],
+        ];
+        for _ in 0..200 {
+            let mut moved = false;
+            for d in dirs {
+                let p = [c[0] + step * d[0], c[1] + step * d[1]];
+                if self.trap_at(p[0], p[1]).is_none() {
+                    continue;
+                }
+                let mp = self.margin(p[0], p[1]);
+                if mp > m + 1e-12 {
+                    c = p;
+                    m = mp;
+                    moved = true;
+                }
+            }
+            if !moved {
+                step *= 0.5;
+                if step < 1e-7 {
+                    break;
+                }
+            }
+        }
+        (c, m)
+    }
+}
+
+/// The largest axis-aligned square inside one trapezoid: maximise `r` subject to the square
+/// `[x - r, x + r] x [y - r, y + r]` lying inside (6 linear constraints in `(x, y, r)`).
+fn largest_square(t: &Trapezoid) -> Option<([f64; 2], f64)> {
+    if t.d1 - t.d0 <= ANGLE_TOL_DEG {
+        return None;
+    }
+    let sl = (t.lo1 - t.lo0) / (t.d1 - t.d0);
+    let sh = (t.hi1 - t.hi0) / (t.d1 - t.d0);
+    // Each constraint a.(x, y, r) <= b.
+    let lo_c = t.lo0 - sl * t.d0; // lo(u) = sl u + lo_c
+    let hi_c = t.hi0 - sh * t.d0;
+    let cons: [([f64; 3], f64); 6] = [
+        ([-1.0, 0.0, 1.0], -t.d0),     // x - r >= d0
+        ([1.0, 0.0, 1.0], t.d1),       // x + r <= d1
+        ([sl, -1.0, 1.0 - sl], -lo_c), // lo(x - r) <= y - r
+        ([sl, -1.0, 1.0 + sl], -lo_c), // lo(x + r) <= y - r
+        ([-sh, 1.0, 1.0 + sh], hi_c),  // y + r <= hi(x - r)
+        ([-sh, 1.0, 1.0 - sh], hi_c),  // y + r <= hi(x + r)
+    ];
+    let mut best: Option<([f64; 2], f64)> = None;
+    for i in 0..6 {
+        for j in i + 1..6 {
+            for k in j + 1..6 {
+                let Some(v) = solve3([cons[i], cons[j], cons[k]]) else {
+                    continue;
+                };
+                let feasible = cons
+                    .iter()
+                    .all(|(a, b)| a[0] * v[0] + a[1] * v[1] + a[2] * v[2] <= b + 1e-9);
+                if feasible && v[2] >= 0.0 && best.is_none_or(|b| v[2] > b.1) {
+                    best = Some(([v[0], v[1]], v[2]));
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Solve the 3x3 system `a . v = b` (Cramer's rule), `None` when singular.
+fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
+    let m = |r: usize, c: usize| rows[r].0[c];
+    let det3 = |c0: [f64; 3], c1: [f64; 3], c2: [f64; 3]| {
+        c0[0] * (c1[1] * c2[2] - c1[2] * c2[1]) - c1[0] * (c0[1] * c2[2] - c0[2] * c2[1])
+            + c2[0] * (c0[1] * c1[2] - c0[2] * c1[1])
+    };
+    let col = |c: usize| [m(0, c), m(1, c), m(2, c)];
+    let bcol = [rows[0].1, rows[1].1, rows[2].1];
+    let d = det3(col(0), col(1), col(2));
+    if d.abs() < 1e-12 {
+        return None;
+    }
+    Some([
+        det3(bcol, col(1), col(2)) / d,
+        det3(col(0), bcol, col(2)) / d,
+        det3(col(0), col(1), bcol) / d,
+    ])
 }
 
 type Strip = (f64, f64, Vec<Trapezoid>, Vec<Trapezoid>);
@@ -596,6 +748,37 @@ pub fn linf_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn best_move_of_a_rectangle_is_its_centre() {
+        let r = Region::new(vec![Trapezoid {
+            d0: 0.0,
+            d1: 40.0,
+            lo0: 10.0,
+            lo1: 10.0,
+            hi0: 30.0,
+            hi1: 30.0,
+        }]);
+        let (c, m) = r.best_move().unwrap();
+        assert!((m - 10.0).abs() < 1e-9);
+        assert!((c[1] - 20.0).abs() < 1e-9 && c[0] >= 10.0 - 1e-9 && c[0] <= 30.0 + 1e-9);
+    }
+
+    #[test]
+    fn best_move_grows_across_trapezoid_cuts() {
+        // One 20x20 square cut into two 10-wide trapezoids: each alone fits a 10-square.
+        let mk = |d0: f64, d1: f64| Trapezoid {
+            d0,
+            d1,
+            lo0: 0.0,
+            lo1: 0.0,
+            hi0: 20.0,
+            hi1: 20.0,
+        };
+        let r = Region::new(vec![mk(0.0, 10.0), mk(10.0, 20.0)]);
+        let (_, m) = r.best_move().unwrap();
+        assert!((m - 10.0).abs() < 1e-6, "{m}");
+    }
 
     #[test]
     fn linf_distance_cases() {

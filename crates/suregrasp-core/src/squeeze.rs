@@ -195,10 +195,7 @@ pub fn seek_avoidance(part: &Part) -> SeekAvoidance {
             // The plane's normal has clockwise angle phi - 90 (Figure 39).
             let mid = 0.5 * (p.phi_min + p.phi_max);
             let phi_s = mid + norm180(cw_angle(e1, dir) + 90.0 - mid);
-            let (lo, hi) = (
-                p.phi_min.max(phi_s - alpha),
-                p.phi_max.min(phi_s + alpha),
-            );
+            let (lo, hi) = (p.phi_min.max(phi_s - alpha), p.phi_max.min(phi_s + alpha));
             let down_hi = p.phi_max.min(phi_s - alpha);
             let up_lo = p.phi_min.max(phi_s + alpha);
             if down_hi > p.phi_min {
@@ -244,11 +241,7 @@ fn basins(items: &[Item], seeks: &[Seek]) -> Vec<Basin> {
     let m = items.len();
     let mut out = Vec::with_capacity(seeks.len());
     for (idx, item) in items.iter().enumerate() {
-        let Item::Point {
-            phi,
-            seek: Some(s),
-        } = *item
-        else {
+        let Item::Point { phi, seek: Some(s) } = *item else {
             continue;
         };
         // Upward: stretches that flow down into the seek line.
@@ -338,8 +331,11 @@ mod tests {
     #[test]
     fn triangle_seeks_include_e1_against_v3_both_ways() {
         let sa = seek_avoidance(&triangle());
-        let names: Vec<(Feature, Feature)> =
-            sa.seeks.iter().map(|s| (s.pair.plane1, s.pair.plane2)).collect();
+        let names: Vec<(Feature, Feature)> = sa
+            .seeks
+            .iter()
+            .map(|s| (s.pair.plane1, s.pair.plane2))
+            .collect();
         assert!(names.contains(&(Feature::Edge(0), Feature::Vertex(2))));
         assert!(names.contains(&(Feature::Vertex(2), Feature::Edge(0))));
         // e1 with V3 is a deep wedge: the foot of V3 lies well inside e1.
