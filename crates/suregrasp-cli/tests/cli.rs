@@ -373,9 +373,9 @@ fn bad_command_line_values() {
     }
     // Usage errors (clap) also exit 2.
     for args in [
-        vec!["diagram", "seek-avoidance", tri.as_str()],
+        vec!["diagram", "seek-avoid", tri.as_str()],
         vec![
-            "query", &tri, "--motion", "squeeze", "--phi", "1", "--delta", "2",
+            "query", &tri, "--motion", "grab", "--phi", "1", "--delta", "2",
         ],
         vec!["query", &tri, "--phi", "1", "--delta", "2"],
         vec!["frobnicate"],
@@ -661,20 +661,33 @@ fn non_convex_outline_warns_and_succeeds() {
 
 const NAMES: [&str; 5] = ["triangle", "square", "rectangle", "octagon", "pentagon"];
 
+/// The diagram kinds `plan` (and so `demo`) writes for every part.
+const KINDS: [&str; 6] = [
+    "push-stability",
+    "seek-avoidance",
+    "offset-grasp",
+    "offset-grasp-plane2",
+    "squeeze-grasp",
+    "push-grasp",
+];
+
+fn wrote_lines(stdout: &str) -> usize {
+    stdout.lines().filter(|l| l.starts_with("wrote ")).count()
+}
+
 #[test]
-fn demo_writes_ten_files() {
+fn demo_writes_every_diagram_of_every_example() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("demo");
     let r = run(&["demo", "--out", s(&out)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(r.stdout.lines().count(), 10, "{}", r.stdout);
+    assert_eq!(wrote_lines(&r.stdout), 60, "{}", r.stdout);
     let mut expected: Vec<String> = NAMES
         .iter()
         .flat_map(|n| {
-            [
-                format!("{n}-push-stability.json"),
-                format!("{n}-push-stability.svg"),
-            ]
+            KINDS
+                .iter()
+                .flat_map(move |k| [format!("{n}-{k}.json"), format!("{n}-{k}.svg")])
         })
         .collect();
     expected.sort();
@@ -685,6 +698,15 @@ fn demo_writes_ten_files() {
         let d: Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
         assert_eq!(d["part"]["name"], n);
     }
+    // The plan summary names each grasp type, and says so when one has no guaranteed move
+    // (the pentagon, like the paper's roly-pointy, has no squeeze-grasp).
+    assert!(r.stdout.contains("pentagon: 5 edges"), "{}", r.stdout);
+    let pent = &r.stdout[r.stdout.find("pentagon: 5 edges").unwrap()..];
+    assert!(pent.contains("squeeze-grasp: no guaranteed move"), "{pent}");
+    assert!(
+        pent.contains("offset-grasp: 5 reachable grasp(s)"),
+        "{pent}"
+    );
 }
 
 #[test]
@@ -692,7 +714,7 @@ fn demo_works_from_any_directory_with_the_default_out() {
     let dir = tempfile::tempdir().unwrap();
     let r = run_in(Some(dir.path()), &["demo"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 10);
+    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 60);
 }
 
 #[test]
@@ -708,12 +730,50 @@ fn demo_reports_a_failed_item_and_goes_on() {
         r.stderr
     );
     assert!(
-        r.stderr.contains("1 of 10 files could not be written"),
+        r.stderr.contains("1 of 60 files could not be written"),
         "{}",
         r.stderr
     );
-    assert_eq!(r.stdout.lines().count(), 9, "{}", r.stdout);
-    assert_eq!(listing(dir.path()).len(), 10, "no temporary files left");
+    assert_eq!(wrote_lines(&r.stdout), 59, "{}", r.stdout);
+    assert_eq!(listing(dir.path()).len(), 60, "no temporary files left");
+}
+
+#[test]
+fn plan_writes_twelve_files_and_the_best_moves() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let r = run(&["plan", &tri, "--out", s(dir.path())]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(listing(dir.path()).len(), 12);
+    // The triangle's squeeze grasps (Figure 46): e1 against V3, both ways round.
+    assert!(
+        r.stdout.contains("squeeze-grasp: 2 reachable grasp(s)"),
+        "{}",
+        r.stdout
+    );
+    assert!(r.stdout.contains("(e1,V3) [e1 = input 0-1, V3 = input 2]"));
+}
+
+#[test]
+fn squeeze_query_reports_both_features() {
+    let tri = example("triangle");
+    let r = run(&[
+        "query", &tri, "--motion", "squeeze", "--phi", "10", "--delta", "90",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let v: Value = serde_json::from_str(r.stdout.trim()).unwrap();
+    assert_eq!(v["motion"], "squeeze");
+    assert_eq!(v["guaranteed"], true);
+    assert_eq!(v["outcome"]["plane1"]["edge"], 1);
+    assert_eq!(v["outcome"]["plane2"]["vertex"], 3);
+    assert_eq!(v["outcome"]["plane2"]["input"], 2);
+    // Inside an avoidance band (phi 90: V1 against V2) squeezing wedges: not guaranteed.
+    let r = run(&[
+        "query", &tri, "--motion", "squeeze", "--phi", "90", "--delta", "90",
+    ]);
+    let v: Value = serde_json::from_str(r.stdout.trim()).unwrap();
+    assert_eq!(v["guaranteed"], false);
+    assert!(v.get("outcome").is_none());
 }
 
 #[test]
