@@ -176,26 +176,38 @@ pub fn offset_grasp_with(part: &Part, a: &Analysis) -> Diagram {
     )
 }
 
-/// The seek line with plane roles swapped, in plane #1 coordinates (the same grasp seen with
-/// the planes exchanged: phi + 180).
-fn swapped_seek(sa: &SeekAvoidance, s: usize) -> Option<usize> {
-    let seek = &sa.seeks[s];
-    let target = norm360(seek.phi + 180.0);
-    sa.seeks.iter().position(|t| {
-        t.pair.plane1 == seek.pair.plane2
-            && t.pair.plane2 == seek.pair.plane1
-            && crate::numeric::norm180(t.phi - target).abs() <= 1e-6
-    })
+/// For each seek line, the same grasp with plane roles swapped, in plane #1 coordinates (the
+/// seek at `phi + 180` with the two features exchanged).
+fn swapped_seeks(sa: &SeekAvoidance) -> Vec<Option<usize>> {
+    let mut by_pair: std::collections::HashMap<_, Vec<usize>> = Default::default();
+    for (i, t) in sa.seeks.iter().enumerate() {
+        by_pair
+            .entry((t.pair.plane1, t.pair.plane2))
+            .or_default()
+            .push(i);
+    }
+    sa.seeks
+        .iter()
+        .map(|seek| {
+            let target = norm360(seek.phi + 180.0);
+            by_pair
+                .get(&(seek.pair.plane2, seek.pair.plane1))?
+                .iter()
+                .copied()
+                .find(|&t| crate::numeric::norm180(sa.seeks[t].phi - target).abs() <= 1e-6)
+        })
+        .collect()
 }
 
 /// Per seek line (plane #1 coordinates), the plane #2-first region in the canonical branch of
 /// its basin.
 fn offset2_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
     let sa = &a.squeeze;
+    let swapped = swapped_seeks(sa);
     offset_pieces(part, a)
         .into_iter()
         .filter_map(|(s, r)| {
-            let t = swapped_seek(sa, s)?;
+            let t = swapped[s]?;
             let moved = r.plane2_to_plane1();
             let basin = &sa.basins[t];
             let (plo, phi) = moved.phi_range()?;

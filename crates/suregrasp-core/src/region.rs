@@ -197,27 +197,32 @@ impl Region {
     pub fn outline(&self) -> Vec<Segment> {
         let mut segs = Vec::new();
         let t = &self.traps;
-        for (i, tr) in t.iter().enumerate() {
+        // Trapezoids by right side, to find the ones ending where another starts.
+        let mut by_end: Vec<usize> = (0..t.len()).collect();
+        by_end.sort_by(|&i, &j| t[i].d1.total_cmp(&t[j].d1));
+        let ending_at = |d: f64| {
+            let a = by_end.partition_point(|&i| t[i].d1 < d - ANGLE_TOL_DEG);
+            let b = by_end.partition_point(|&i| t[i].d1 <= d + ANGLE_TOL_DEG);
+            by_end[a..b]
+                .iter()
+                .map(|&i| (t[i].lo1, t[i].hi1))
+                .collect::<Vec<_>>()
+        };
+        let starting_at = |d: f64| {
+            let a = t.partition_point(|p| p.d0 < d - ANGLE_TOL_DEG);
+            let b = t.partition_point(|p| p.d0 <= d + ANGLE_TOL_DEG);
+            t[a..b].iter().map(|p| (p.lo0, p.hi0)).collect::<Vec<_>>()
+        };
+        for tr in t {
             if !self.periodic {
                 segs.push(([tr.d0, tr.lo0], [tr.d1, tr.lo1]));
                 segs.push(([tr.d0, tr.hi0], [tr.d1, tr.hi1]));
             }
-            // Left side: the part not covered by a trapezoid ending here.
-            let left: Vec<(f64, f64)> = t
-                .iter()
-                .filter(|p| (p.d1 - tr.d0).abs() <= ANGLE_TOL_DEG)
-                .map(|p| (p.lo1, p.hi1))
-                .collect();
-            for (a, b) in interval_difference((tr.lo0, tr.hi0), &left) {
+            // Left side: the part not covered by a trapezoid ending here; right likewise.
+            for (a, b) in interval_difference((tr.lo0, tr.hi0), &ending_at(tr.d0)) {
                 segs.push(([tr.d0, a], [tr.d0, b]));
             }
-            let right: Vec<(f64, f64)> = t[i + 1..]
-                .iter()
-                .chain(t[..i].iter())
-                .filter(|p| (p.d0 - tr.d1).abs() <= ANGLE_TOL_DEG)
-                .map(|p| (p.lo0, p.hi0))
-                .collect();
-            for (a, b) in interval_difference((tr.lo1, tr.hi1), &right) {
+            for (a, b) in interval_difference((tr.lo1, tr.hi1), &starting_at(tr.d1)) {
                 segs.push(([tr.d1, a], [tr.d1, b]));
             }
         }

@@ -301,11 +301,21 @@ fn basins(items: &[Item], seeks: &[Seek]) -> Vec<Basin> {
 
 impl SeekAvoidance {
     /// The basin holding plane #1 orientation `phi` (degrees, any branch), if any.
+    ///
+    /// Basins are disjoint and sorted by their seek lines, so only the basins of the seek
+    /// lines just below and just above `phi` (cyclically) can hold it: O(log n).
     pub fn basin_of(&self, phi: f64) -> Option<usize> {
+        let n = self.basins.len();
+        if n == 0 {
+            return None;
+        }
         let phi = norm360(phi);
-        self.basins
-            .iter()
-            .position(|b| b.contains(phi, self.seeks[b.seek].phi))
+        let seek_phi = |b: &Basin| self.seeks[b.seek].phi;
+        let k = self.basins.partition_point(|b| seek_phi(b) <= phi);
+        [k + n - 1, k]
+            .into_iter()
+            .map(|i| i % n)
+            .find(|&i| self.basins[i].contains(phi, seek_phi(&self.basins[i])))
     }
     /// The seek line squeezing from `phi` reaches, if certain.
     pub fn squeeze(&self, phi: f64) -> Option<&Seek> {

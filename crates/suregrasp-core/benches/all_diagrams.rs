@@ -1,0 +1,49 @@
+//! Cost of the full set of diagrams (push-stability, seek/avoidance, both offset-grasp,
+//! squeeze-grasp, push-grasp) for random convex n-gons.
+//!
+//! Run: `cargo bench -p suregrasp-core --bench all_diagrams`.
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use rand::{Rng, SeedableRng};
+use suregrasp_core::grasp::{
+    offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram,
+    squeeze_grasp_with, Analysis,
+};
+use suregrasp_core::part::Part;
+
+/// A random convex polygon: `n` random angles on an ellipse, COF at the area centroid.
+fn random_convex(n: usize, seed: u64) -> Part {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut angles: Vec<f64> = (0..n)
+        .map(|_| rng.random_range(0.0..std::f64::consts::TAU))
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    let pts: Vec<[f64; 2]> = angles
+        .iter()
+        .map(|a| [3.0 * a.cos(), 2.0 * a.sin()])
+        .collect();
+    Part::new("random", &pts, None, 0.3).expect("valid part").0
+}
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("all_diagrams");
+    for n in [3usize, 10, 100, 1000, 10000] {
+        let part = random_convex(n, 7);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+            b.iter(|| {
+                let a = Analysis::new(p);
+                (
+                    seek_avoidance_diagram(p),
+                    offset_grasp_with(p, &a),
+                    offset_grasp_plane2_with(p, &a),
+                    squeeze_grasp_with(p, &a),
+                    push_grasp_with(p, &a),
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
