@@ -19,6 +19,27 @@
 //!   their regions' colours (black when the edge is never stable), its vertices `V_i` with the
 //!   user's input index (`input #3`) and the centre of friction as a circled cross.
 //!
+//! The squeezing diagrams (seek/avoidance, offset-grasp for either plane, squeeze-grasp and
+//! push-grasp: Figures 42, 44-46, 58) use the same axes and add:
+//!
+//! * **Plane #2's axes** (Figure 29): `phi2 = phi1 + 180` on the right (180 at `phi1 = 0`,
+//!   `0/360` at `phi1 = 180`) and `delta2 = 180 - delta1` along the top. The `e_k` labels of
+//!   the edge-flat lines (dotted here, so they do not read as region outlines) move out past
+//!   the `phi2` numbers, their lines continued to them by dotted leaders.
+//! * **Grasps.** Every region labelled with a grasp `(f1,f2)` (`f1` on plane #1, `f2` on plane
+//!   #2) is filled with that grasp's colour, one per seek line of the part in ascending phi
+//!   ([`seek_avoidance`](suregrasp_core::squeeze::seek_avoidance)), so one grasp has the same
+//!   colour in every diagram of the part; outlines are thin lines, seek lines heavy dashed and
+//!   the space where no move is guaranteed stays white. A diagram with no region says "no
+//!   guaranteed move" in the plot. In the seek/avoidance diagram the basins are only lightly
+//!   shaded and the (V-V) avoidance regions hatched (`wedged (V1,V2)`).
+//! * **Final configurations.** Beside the (smaller) part drawing, one sketch per grasp of the
+//!   diagram: the part between the two fingers (thick bars; plane #1 below, its direction `e1`
+//!   turned clockwise by the grasp's `phi1`, the part on its left; plane #2 above), the two
+//!   contact features in the grasp's colour, labelled like the regions.
+//! * The push-grasp diagram carries no seek lines of its own; they are added from the part's
+//!   seek/avoidance analysis (exact, like everything else).
+//!
 //! Everything drawn is the computed geometry itself: region polygons from
 //! [`Region::polygons`](suregrasp_core::region::Region::polygons) and boundary segments from
 //! [`Diagram::boundaries`], written as exact vector paths (coordinates rounded to 1/100 px).
@@ -27,10 +48,13 @@
 //! Parts with more than 24 edges get no per-feature labels (they would overlap); only `e1` and
 //! `V1` are named in the part drawing, so the numbering can still be read.
 //!
-//! The SVG is self-contained (one `<pattern>` in `<defs>` for the hatch, ids prefixed `sg-`)
-//! and its elements carry classes for styling and tests: `region` (with `data-label`),
-//! `region-label`, `edge-line`, `boundary divergent|convergent|partial`, `edge-label`,
-//! `band-label`, `part-edge`, `part-edge-label`, `part-vertex-label`, `cof`.
+//! The SVG is self-contained (two `<pattern>`s in `<defs>` for the hatches, ids prefixed
+//! `sg-`) and its elements carry classes for styling and tests: `region` (with `data-label`),
+//! `region-label`, `edge-line`, `boundary divergent|convergent|partial|seek|avoidance|outline`,
+//! `edge-label`, `band-label`, `part-edge`, `part-edge-label`, `part-vertex-label`, `cof`; on
+//! squeezing diagrams also `axis-right`, `axis-top`, `edge-extension`, `grasp-sketch` (with
+//! `data-label`), `finger` (with `data-plane`), `contact` (with `data-feature`,
+//! `data-plane`), `sketch-label` and `empty-note`.
 //!
 //! # Example
 //!
@@ -45,6 +69,7 @@
 //! ```
 
 mod layout;
+mod squeezing;
 mod style;
 
 use std::collections::HashSet;
@@ -55,14 +80,23 @@ use svg::node::element::{
 };
 use svg::Document;
 
-use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, Label, LabelledRegion};
+use suregrasp_core::contact_pairs::Feature;
+use suregrasp_core::diagram::{
+    Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion,
+};
 use suregrasp_core::part::Part;
 use suregrasp_core::push::bands;
 
-use style::{edge_colour, num, text_width, EdgeColour, FONT_FAMILY, NEUTRAL_TEXT};
+use squeezing::Palette;
+use style::{num, text_width, EdgeColour, FONT_FAMILY, NEUTRAL_TEXT};
 
 /// Parts with more edges than this get no per-feature labels.
 const MAX_LABELLED_FEATURES: usize = 24;
+
+/// Dash pattern of the edge-flat lines on squeezing diagrams (and their leaders).
+const EDGE_LINE_DOTS: &str = "1.5 2.5";
+/// Dash pattern of seek lines: heavy dashes (Figure 42).
+const SEEK_DASH: &str = "10 5";
 
 /// A boundary this close (degrees) to phi = 0 or 360 lies on the seam and is drawn on both.
 const SEAM_TOL: f64 = 1e-9;
@@ -71,8 +105,9 @@ const SEAM_TOL: f64 = 1e-9;
 const SCALE: f64 = 1.6;
 /// Left edge of the diagram's plot area.
 const X0: f64 = 104.0;
-/// Top of the plot area (phi = 360).
-const Y0: f64 = 56.0;
+/// Top of the plot area (phi = 360); room above for the title and, on squeezing diagrams, the
+/// delta2 axis.
+const Y0: f64 = 72.0;
 const PLOT_W: f64 = 180.0 * SCALE;
 const PLOT_H: f64 = 360.0 * SCALE;
 /// The part panel, right of the diagram.
@@ -82,12 +117,21 @@ const PANEL_W: f64 = 340.0;
 const PANEL_H: f64 = 330.0;
 const WIDTH: f64 = PANEL_X + PANEL_W + 16.0;
 const HEIGHT: f64 = Y0 + PLOT_H + 58.0;
+/// Squeezing diagrams: the extra room right of the frame for the phi2 numbers (the `e_k`
+/// labels move out past them), the panel moved right by as much, and the part box's height
+/// (the final-configuration sketches go below it).
+const SQ_AXIS_ROOM: f64 = 44.0;
+const SQ_PANEL_X: f64 = PANEL_X + SQ_AXIS_ROOM;
+const SQ_WIDTH: f64 = SQ_PANEL_X + PANEL_W + 16.0;
+const SQ_PART_H: f64 = 240.0;
 
 const TITLE_SIZE: f64 = 16.0;
 const AXIS_TITLE_SIZE: f64 = 13.0;
 const TICK_SIZE: f64 = 11.0;
 const LABEL_SIZE: f64 = 12.0;
 const REGION_LABEL_SIZE: f64 = 15.0;
+const SMALL_REGION_LABEL_SIZE: f64 = 12.0;
+const WEDGED_LABEL_SIZE: f64 = 12.0;
 const SMALL_SIZE: f64 = 9.5;
 
 fn x_of(delta: f64) -> f64 {
@@ -103,11 +147,13 @@ fn screen(p: [f64; 2]) -> [f64; 2] {
 }
 
 /// Render `diagram` of `part` as a standalone SVG document: the diagram in the paper's axes
-/// (delta 0-180 across, phi 0-360 up) with the part drawn beside it.
+/// (delta 0-180 across, phi 0-360 up) with the part drawn beside it; squeezing diagrams also
+/// get plane #2's axes and a sketch of every grasp's final configuration.
 pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
     let n = part.len();
     let labelled = n <= MAX_LABELLED_FEATURES;
-    let colours: Vec<EdgeColour> = (0..n).map(edge_colour).collect();
+    let squeezing = diagram.kind != DiagramKind::PushStability;
+    let palette = Palette::new(part, squeezing);
     let stable: HashSet<usize> = diagram
         .regions
         .iter()
@@ -127,12 +173,74 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
         part.mu(),
         diagram.alpha
     );
-    let has_rolls = diagram.regions.iter().any(|r| r.label == Label::Rolls);
+    // The push-grasp diagram has no seek lines of its own (its regions are push regions); they
+    // come from the part's seek/avoidance analysis, so every squeezing diagram shows them.
+    let mut drawn = diagram.boundaries.clone();
+    if diagram.kind == DiagramKind::PushGrasp && !drawn.iter().any(|b| b.kind == BoundaryKind::Seek)
+    {
+        drawn.extend(palette.seek_lines());
+    }
+
+    let mut plot = Group::new()
+        .add(regions(part, diagram, &palette))
+        .add(edge_lines(part, squeezing))
+        .add(boundaries(&drawn))
+        .add(region_labels(part, diagram, &drawn, &palette, squeezing))
+        .add(axes(squeezing))
+        .add(margin_labels(
+            part,
+            &palette.edges,
+            &stable,
+            labelled,
+            squeezing,
+        ));
+    let (width, height, side) = if squeezing {
+        plot = plot.add(squeezing::plane2_axes());
+        if !diagram
+            .regions
+            .iter()
+            .any(|r| !r.region.polygons().is_empty())
+        {
+            plot = plot.add(squeezing::empty_note(&drawn));
+        }
+        let part_box = [SQ_PANEL_X, PANEL_Y, PANEL_W, SQ_PART_H];
+        let (sketches, bottom) = squeezing::sketches(
+            part,
+            diagram,
+            &palette,
+            [SQ_PANEL_X, PANEL_Y + SQ_PART_H + 12.0, PANEL_W],
+        );
+        let (legend, bottom) = squeezing::legend(diagram, SQ_PANEL_X, bottom + 26.0);
+        let side = Group::new()
+            .add(part_panel(
+                part,
+                &palette.edges,
+                &stable,
+                labelled,
+                part_box,
+            ))
+            .add(sketches)
+            .add(legend);
+        (SQ_WIDTH, HEIGHT.max(bottom + 16.0), side)
+    } else {
+        let has_rolls = diagram.regions.iter().any(|r| r.label == Label::Rolls);
+        let part_box = [PANEL_X, PANEL_Y, PANEL_W, PANEL_H];
+        let side = Group::new()
+            .add(part_panel(
+                part,
+                &palette.edges,
+                &stable,
+                labelled,
+                part_box,
+            ))
+            .add(legend(has_rolls));
+        (WIDTH, HEIGHT, side)
+    };
 
     let doc = Document::new()
-        .set("width", num(WIDTH))
-        .set("height", num(HEIGHT))
-        .set("viewBox", format!("0 0 {} {}", num(WIDTH), num(HEIGHT)))
+        .set("width", num(width))
+        .set("height", num(height))
+        .set("viewBox", format!("0 0 {} {}", num(width), num(height)))
         .set("font-family", FONT_FAMILY)
         .add(Title::new(title.clone()))
         .add(definitions())
@@ -147,14 +255,8 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
                 .set("font-weight", "bold")
                 .set("class", "title"),
         )
-        .add(regions(part, diagram, &colours))
-        .add(edge_lines(part))
-        .add(boundaries(&diagram.boundaries))
-        .add(region_labels(part, diagram, &colours))
-        .add(axes())
-        .add(margin_labels(part, &colours, &stable, labelled))
-        .add(part_panel(part, &colours, &stable, labelled))
-        .add(legend(has_rolls));
+        .add(plot)
+        .add(side);
     doc.to_string()
 }
 
@@ -180,6 +282,28 @@ fn definitions() -> Definitions {
                 .set("stroke", style::ROLLS_HATCH)
                 .set("stroke-width", 2),
         );
+    // Avoidance regions: dark diagonals the other way on white, so they read as "not a basin".
+    let avoid = Pattern::new()
+        .set("id", "sg-avoid-hatch")
+        .set("patternUnits", "userSpaceOnUse")
+        .set("width", 6)
+        .set("height", 6)
+        .set("patternTransform", "rotate(-45)")
+        .add(
+            Rectangle::new()
+                .set("width", 6)
+                .set("height", 6)
+                .set("fill", style::AVOID_BACKGROUND),
+        )
+        .add(
+            Line::new()
+                .set("x1", 0)
+                .set("y1", 0)
+                .set("x2", 0)
+                .set("y2", 6)
+                .set("stroke", style::AVOID_HATCH)
+                .set("stroke-width", 1.4),
+        );
     let clip = ClipPath::new().set("id", "sg-plot-clip").add(
         Rectangle::new()
             .set("x", num(X0))
@@ -187,7 +311,7 @@ fn definitions() -> Definitions {
             .set("width", num(PLOT_W))
             .set("height", num(PLOT_H)),
     );
-    Definitions::new().add(hatch).add(clip)
+    Definitions::new().add(hatch).add(avoid).add(clip)
 }
 
 fn text(x: f64, y: f64, content: &str, size: f64, anchor: &str) -> Text {
@@ -208,15 +332,20 @@ fn label_name(label: Label) -> String {
     match label {
         Label::Edge { edge } => format!("e{}", Part::edge_label(edge)),
         Label::Rolls => "rolls".to_string(),
-        Label::Grasp { plane1, plane2 } => format!("({},{})", feature_name(plane1), feature_name(plane2)),
-        Label::Wedged { .. } => "wedged".to_string(),
+        Label::Grasp { plane1, plane2 } => {
+            format!("({},{})", feature_name(plane1), feature_name(plane2))
+        }
+        Label::Wedged { plane1, plane2 } => {
+            format!("wedged ({},{})", feature_name(plane1), feature_name(plane2))
+        }
     }
 }
 
-fn feature_name(f: suregrasp_core::contact_pairs::Feature) -> String {
+/// `e1`, `V3`: the paper's 1-based names.
+fn feature_name(f: Feature) -> String {
     match f {
-        suregrasp_core::contact_pairs::Feature::Edge(k) => format!("e{}", k + 1),
-        suregrasp_core::contact_pairs::Feature::Vertex(i) => format!("V{}", i + 1),
+        Feature::Edge(k) => format!("e{}", Part::edge_label(k)),
+        Feature::Vertex(i) => format!("V{}", i + 1),
     }
 }
 
@@ -244,7 +373,8 @@ fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
     );
 }
 
-fn regions(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
+fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
+    let colours = &palette.edges;
     let mut g = Group::new().set("class", "regions");
     for r in &diagram.regions {
         let mut d = String::new();
@@ -274,21 +404,36 @@ fn regions(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
                 "none".to_string(),
                 "rolls: no edge is stable at these deltas; the part rolls forever".to_string(),
             ),
-            Label::Grasp { plane1, .. } => {
-                let k = match plane1 {
-                    suregrasp_core::contact_pairs::Feature::Edge(k)
-                    | suregrasp_core::contact_pairs::Feature::Vertex(k) => k % colours.len(),
+            Label::Grasp { plane1, plane2 } => {
+                let c = palette.grasp(r.label);
+                // Figure 42 shades basins lightly: they are where squeezing goes, not moves
+                // the diagram guarantees with pushing.
+                let fill = if diagram.kind == DiagramKind::SeekAvoidance {
+                    c.light
+                } else {
+                    c.fill
                 };
                 (
-                    colours[k].fill.clone(),
-                    colours[k].fill.clone(),
-                    format!("{}: squeezing ends in this grasp, φ = {:.2}°", label_name(r.label), r.final_phi),
+                    fill.clone(),
+                    fill,
+                    format!(
+                        "{}: squeezing ends with {} on plane #1 and {} on plane #2, φ₁ = {:.2}°",
+                        label_name(r.label),
+                        feature_name(plane1),
+                        feature_name(plane2),
+                        r.final_phi
+                    ),
                 )
             }
-            Label::Wedged { .. } => (
-                "url(#sg-rolls-hatch)".to_string(),
+            Label::Wedged { plane1, plane2 } => (
+                "url(#sg-avoid-hatch)".to_string(),
                 "none".to_string(),
-                "wedged: squeezing sticks on two vertices (avoidance region)".to_string(),
+                format!(
+                    "{}: avoidance region: squeezing wedges on {} (plane #1) and {} (plane #2) with no edge flat",
+                    label_name(r.label),
+                    feature_name(plane1),
+                    feature_name(plane2)
+                ),
             ),
         };
         g = g.add(
@@ -306,7 +451,9 @@ fn regions(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
     g
 }
 
-fn edge_lines(part: &Part) -> Group {
+/// The edge-flat lines `phi = xi_k`; dotted on squeezing diagrams, where thin solid lines are
+/// region outlines.
+fn edge_lines(part: &Part, squeezing: bool) -> Group {
     let n = part.len();
     // Many edge lines would grey out the diagram: fade them with the count.
     let opacity = if n <= MAX_LABELLED_FEATURES {
@@ -322,26 +469,33 @@ fn edge_lines(part: &Part) -> Group {
             segment_d(&mut d, [x_of(0.0), y_of(360.0)], [x_of(180.0), y_of(360.0)]);
         }
     }
-    Group::new().add(
-        Path::new()
-            .set("class", "edge-line")
-            .set("d", d)
-            .set("fill", "none")
-            .set("stroke", "#6b6b6b")
-            .set("stroke-opacity", num(opacity))
-            .set("stroke-width", 0.7),
-    )
+    let path = Path::new()
+        .set("class", "edge-line")
+        .set("d", d)
+        .set("fill", "none")
+        .set("stroke", "#6b6b6b")
+        .set("stroke-opacity", num(opacity))
+        .set("stroke-width", 0.7);
+    Group::new().add(if squeezing {
+        path.set("stroke-dasharray", EDGE_LINE_DOTS)
+    } else {
+        path
+    })
 }
 
 /// Boundaries in diagram order, one path each; a segment lying on the seam (phi = 0 or 360) is
 /// drawn on both copies of the seam, in the same path.
 fn boundaries(bs: &[Boundary]) -> Group {
     let mut g = Group::new().set("class", "boundaries");
-    // Partial, then divergent, then convergent on top (the double lines read best unbroken).
+    // Partial, then divergent, then convergent on top (the double lines read best unbroken);
+    // outlines and avoidance edges under the seek lines, which lie on region edges.
     for kind in [
+        BoundaryKind::Outline,
+        BoundaryKind::Avoidance,
         BoundaryKind::Partial,
         BoundaryKind::Divergent,
         BoundaryKind::Convergent,
+        BoundaryKind::Seek,
     ] {
         for b in bs.iter().filter(|b| b.kind == kind) {
             let mut copies = vec![(b.from, b.to)];
@@ -385,11 +539,17 @@ fn boundaries(bs: &[Boundary]) -> Group {
                     .set("stroke-dasharray", "7 4"),
                 BoundaryKind::Seek => path
                     .set("class", "boundary seek")
-                    .set("stroke-width", 2.4)
-                    .set("stroke-dasharray", "10 5"),
-                BoundaryKind::Avoidance | BoundaryKind::Outline => path
+                    .set("stroke-width", 2.6)
+                    .set("stroke-dasharray", SEEK_DASH),
+                BoundaryKind::Avoidance => path
+                    .set("class", "boundary avoidance")
+                    .set("stroke", "#333333")
+                    .set("stroke-width", 1.0),
+                // Thin, square-joined: the outlines of combined diagrams (Figures 44-46, 58).
+                BoundaryKind::Outline => path
                     .set("class", "boundary outline")
-                    .set("stroke-width", 1.2),
+                    .set("stroke-width", 1.0)
+                    .set("stroke-linecap", "square"),
             });
         }
     }
@@ -398,10 +558,15 @@ fn boundaries(bs: &[Boundary]) -> Group {
 
 /// Each region's label, inside its largest polygon: clear of every drawn line if possible, else
 /// clear of the boundaries, else just inside the polygon; left out when it does not fit.
-fn region_labels(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Group {
+fn region_labels(
+    part: &Part,
+    diagram: &Diagram,
+    drawn: &[Boundary],
+    palette: &Palette,
+    squeezing: bool,
+) -> Group {
     let mut g = Group::new().set("class", "region-labels");
-    let boundary_segs: Vec<([f64; 2], [f64; 2])> = diagram
-        .boundaries
+    let boundary_segs: Vec<([f64; 2], [f64; 2])> = drawn
         .iter()
         .map(|b| (screen(b.from), screen(b.to)))
         .collect();
@@ -420,26 +585,43 @@ fn region_labels(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Grou
             continue;
         };
         let pts: Vec<[f64; 2]> = largest.iter().map(|&p| screen(p)).collect();
-        let (w, h) = (
-            text_width(&name, REGION_LABEL_SIZE) + 8.0,
-            REGION_LABEL_SIZE + 4.0,
-        );
-        let spot = [all_segs.as_slice(), boundary_segs.as_slice(), &[]]
-            .iter()
-            .filter_map(|obstacles| layout::label_spot(&pts, obstacles, w, h))
-            .find(|&(_, fit)| fit >= 1.0);
+        // Avoidance regions are named quietly (the hatch says it all); squeezing diagrams
+        // try a smaller size before letting a label cross a line (their seek lines often run
+        // through the middle of a narrow region).
+        let wedged = matches!(label, Label::Wedged { .. });
+        let sizes: &[f64] = match (wedged, squeezing) {
+            (true, _) => &[WEDGED_LABEL_SIZE],
+            (false, true) => &[REGION_LABEL_SIZE, SMALL_REGION_LABEL_SIZE],
+            (false, false) => &[REGION_LABEL_SIZE],
+        };
+        // (Squeezing diagrams' heavy seek lines need a little more room.)
+        let pad = if squeezing { 6.0 } else { 4.0 };
+        let box_of = |size: f64| (text_width(&name, size) + 8.0, size + pad);
+        let clear = sizes.iter().flat_map(|&size| {
+            [all_segs.as_slice(), boundary_segs.as_slice()]
+                .into_iter()
+                .map(move |obstacles| (size, obstacles))
+        });
+        let crossing = sizes.iter().map(|&size| (size, &[][..]));
+        let spot = clear.chain(crossing).find_map(|(size, obstacles)| {
+            let (w, h) = box_of(size);
+            layout::label_spot(&pts, obstacles, w, h)
+                .filter(|&(_, fit)| fit >= 1.0)
+                .map(|(c, _)| (c, size))
+        });
         // No room: an unreadable label is worse than none.
-        let Some((c, _)) = spot else {
+        let Some((c, size)) = spot else {
             continue;
         };
         let colour = match label {
-            Label::Edge { edge } => colours[*edge].text.as_str(),
-            _ => NEUTRAL_TEXT,
+            Label::Edge { edge } => palette.edges[*edge].text.clone(),
+            Label::Grasp { .. } => palette.grasp(*label).text,
+            Label::Rolls | Label::Wedged { .. } => NEUTRAL_TEXT.to_string(),
         };
         g = g.add(
-            centred_text(c, &name, REGION_LABEL_SIZE)
+            centred_text(c, &name, size)
                 .set("class", "region-label")
-                .set("font-weight", "bold")
+                .set("font-weight", if wedged { "normal" } else { "bold" })
                 .set("fill", colour)
                 .set("stroke", "white")
                 .set("stroke-width", 3)
@@ -450,7 +632,9 @@ fn region_labels(part: &Part, diagram: &Diagram, colours: &[EdgeColour]) -> Grou
     g
 }
 
-fn axes() -> Group {
+/// The frame, phi (left) and delta (bottom) with ticks every 30 degrees; on squeezing diagrams
+/// they are plane #1's, `φ₁` and `δ₁`.
+fn axes(squeezing: bool) -> Group {
     let (xl, xr, yt, yb) = (x_of(0.0), x_of(180.0), y_of(360.0), y_of(0.0));
     let mut g = Group::new().set("class", "axes").add(
         Rectangle::new()
@@ -495,24 +679,33 @@ fn axes() -> Group {
     g = g.add(text(
         0.5 * (xl + xr),
         yb + 12.0 + TICK_SIZE + AXIS_TITLE_SIZE,
-        "δ (deg)",
+        if squeezing { "δ₁ (deg)" } else { "δ (deg)" },
         AXIS_TITLE_SIZE,
         "middle",
     ));
     let (tx, ty) = (X0 - 84.0, 0.5 * (yt + yb));
     g.add(
-        text(tx, ty, "φ (deg)", AXIS_TITLE_SIZE, "middle")
-            .set("transform", format!("rotate(-90 {} {})", num(tx), num(ty))),
+        text(
+            tx,
+            ty,
+            if squeezing { "φ₁ (deg)" } else { "φ (deg)" },
+            AXIS_TITLE_SIZE,
+            "middle",
+        )
+        .set("transform", format!("rotate(-90 {} {})", num(tx), num(ty))),
     )
 }
 
 /// `e_k` at the right end of each edge-flat line and the vertex bands `V_i` on a bracket in the
-/// left margin, spread apart where they would touch.
+/// left margin, spread apart where they would touch. On squeezing diagrams the `e_k` labels
+/// sit past the phi2 numbers, each line continued to its label by a dotted extension (the
+/// numbers, drawn later with a white halo, stay legible over it).
 fn margin_labels(
     part: &Part,
     colours: &[EdgeColour],
     stable: &HashSet<usize>,
     labelled: bool,
+    squeezing: bool,
 ) -> Group {
     let mut g = Group::new().set("class", "margin-labels");
     if !labelled {
@@ -528,7 +721,23 @@ fn margin_labels(
     wanted.push((y_of(360.0), 0));
     let ys: Vec<f64> = wanted.iter().map(|w| w.0).collect();
     if let Some(placed) = layout::spread(&ys, gap, top, bottom) {
-        let xr = x_of(180.0);
+        let mut xr = x_of(180.0);
+        if squeezing {
+            let mut ext = String::new();
+            for &(want, _) in &wanted {
+                segment_d(&mut ext, [xr, want], [xr + SQ_AXIS_ROOM, want]);
+            }
+            g = g.add(
+                Path::new()
+                    .set("class", "edge-extension")
+                    .set("d", ext)
+                    .set("fill", "none")
+                    .set("stroke", "#8a8a8a")
+                    .set("stroke-width", 0.7)
+                    .set("stroke-dasharray", EDGE_LINE_DOTS),
+            );
+            xr += SQ_AXIS_ROOM;
+        }
         for (&(want, k), &y) in wanted.iter().zip(&placed) {
             let colour = if stable.contains(&k) {
                 colours[k].text.as_str()
@@ -611,27 +820,30 @@ fn unit(v: [f64; 2]) -> [f64; 2] {
     }
 }
 
+/// The part in the box `[x, y, w, h]`.
 fn part_panel(
     part: &Part,
     colours: &[EdgeColour],
     stable: &HashSet<usize>,
     labelled: bool,
+    panel: [f64; 4],
 ) -> Group {
     let n = part.len();
+    let [panel_x, panel_y, panel_w, panel_h] = panel;
     let mut g = Group::new().set("class", "part").add(
         Rectangle::new()
-            .set("x", num(PANEL_X))
-            .set("y", num(PANEL_Y))
-            .set("width", num(PANEL_W))
-            .set("height", num(PANEL_H))
+            .set("x", num(panel_x))
+            .set("y", num(panel_y))
+            .set("width", num(panel_w))
+            .set("height", num(panel_h))
             .set("rx", 6)
             .set("fill", "#fbfbfb")
             .set("stroke", "#bbbbbb")
             .set("stroke-width", 0.8),
     );
     g = g.add(text(
-        PANEL_X + 10.0,
-        PANEL_Y + 18.0,
+        panel_x + 10.0,
+        panel_y + 18.0,
         &format!("part (input coordinates), {n} vertices"),
         LABEL_SIZE,
         "start",
@@ -647,10 +859,10 @@ fn part_panel(
     }
     let pad = if labelled { 58.0 } else { 30.0 };
     let (ax, ay, aw, ah) = (
-        PANEL_X + pad,
-        PANEL_Y + 26.0 + pad,
-        PANEL_W - 2.0 * pad,
-        PANEL_H - 26.0 - 2.0 * pad,
+        panel_x + pad,
+        panel_y + 26.0 + pad,
+        panel_w - 2.0 * pad,
+        panel_h - 26.0 - 2.0 * pad,
     );
     let s = (aw / (x1 - x0).max(1e-300)).min(ah / (y1 - y0).max(1e-300));
     let (cx, cy) = (ax + aw / 2.0, ay + ah / 2.0);

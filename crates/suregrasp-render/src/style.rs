@@ -8,12 +8,20 @@ pub const ROLLS_BACKGROUND: &str = "#e6e6e6";
 pub const ROLLS_HATCH: &str = "#8c8c8c";
 /// Text colour of the "rolls" label and of unstable features.
 pub const NEUTRAL_TEXT: &str = "#333333";
+/// Background and hatch lines of an avoidance region (squeezing wedges, Figure 41/42).
+pub const AVOID_BACKGROUND: &str = "#ffffff";
+pub const AVOID_HATCH: &str = "#555555";
+/// The fingers (squeezing planes) in the final-configuration sketches.
+pub const FINGER: &str = "#4a4a4a";
 
-/// The three shades of one edge's colour: a light fill for its region, a medium stroke for the
-/// edge in the part drawing and a dark shade for text (legible on white and on the fill).
+/// The shades of one edge's (or one grasp's) colour: a light fill for its region, a medium
+/// stroke for the edge in the part drawing and a dark shade for text (legible on white and on
+/// the fill); `light` is an even paler fill, for shading that must not dominate (the squeeze
+/// basins of Figure 42).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EdgeColour {
     pub fill: String,
+    pub light: String,
     pub stroke: String,
     pub text: String,
 }
@@ -22,7 +30,7 @@ pub struct EdgeColour {
 /// so that any two consecutive edges still differ strongly.
 const HUES: [f64; 8] = [212.0, 28.0, 128.0, 282.0, 354.0, 178.0, 48.0, 318.0];
 
-/// The colour of edge `k` (0-based).
+/// The colour of edge `k` (0-based); grasps use the same sequence, indexed by their seek line.
 pub fn edge_colour(k: usize) -> EdgeColour {
     let h = if k < HUES.len() {
         HUES[k]
@@ -31,6 +39,7 @@ pub fn edge_colour(k: usize) -> EdgeColour {
     };
     EdgeColour {
         fill: hsl(h, 0.78, 0.86),
+        light: hsl(h, 0.7, 0.94),
         stroke: hsl(h, 0.62, 0.48),
         text: hsl(h, 0.75, 0.27),
     }
@@ -52,6 +61,16 @@ fn hsl(h: f64, s: f64, l: f64) -> String {
     let m = l - c / 2.0;
     let byte = |v: f64| ((v + m).clamp(0.0, 1.0) * 255.0).round() as u8;
     format!("#{:02x}{:02x}{:02x}", byte(r), byte(g), byte(b))
+}
+
+/// The colour of a grasp that is not among the part's seek lines (not expected; grey).
+pub fn unknown_grasp_colour() -> EdgeColour {
+    EdgeColour {
+        fill: "#dddddd".to_string(),
+        light: "#eeeeee".to_string(),
+        stroke: "#888888".to_string(),
+        text: NEUTRAL_TEXT.to_string(),
+    }
 }
 
 /// A coordinate for the SVG text: rounded to 1/100 px, without trailing zeros or `-0`.
