@@ -293,16 +293,7 @@ pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
 mod tests {
     use super::*;
 
-    fn triangle() -> Part {
-        Part::new(
-            "t",
-            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
-            Some([2.6, 1.0]),
-            0.25,
-        )
-        .unwrap()
-        .0
-    }
+    use crate::fixtures::triangle;
 
     #[test]
     fn squeeze_grasp_is_inside_both_offset_diagrams() {

@@ -38,3 +38,21 @@ pub mod push;
 pub mod region;
 pub mod report;
 pub mod squeeze;
+
+/// Parts shared by the unit tests.
+#[cfg(test)]
+pub(crate) mod fixtures {
+    use crate::part::Part;
+
+    /// The example triangle of the paper's figures (Figure 23's features; see `parts/`).
+    pub fn triangle() -> Part {
+        Part::new(
+            "triangle",
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        )
+        .unwrap()
+        .0
+    }
+}

@@ -327,16 +327,7 @@ impl SeekAvoidance {
 mod tests {
     use super::*;
 
-    fn triangle() -> Part {
-        Part::new(
-            "t",
-            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
-            Some([2.6, 1.0]),
-            0.25,
-        )
-        .unwrap()
-        .0
-    }
+    use crate::fixtures::triangle;
 
     #[test]
     fn triangle_seeks_include_e1_against_v3_both_ways() {

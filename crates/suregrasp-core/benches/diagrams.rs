@@ -1,14 +1,17 @@
-//! Cost of the full set of diagrams (push-stability, seek/avoidance, both offset-grasp,
-//! squeeze-grasp, push-grasp) for random convex n-gons.
+//! Cost of the analysis for random convex n-gons: the push-stability diagram alone, and the
+//! full set of diagrams (push-stability, seek/avoidance, both offset-grasp, squeeze-grasp,
+//! push-grasp).
 //!
-//! Run: `cargo bench -p suregrasp-core --bench all_diagrams`.
+//! Run: `cargo bench -p suregrasp-core --bench diagrams`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::{Rng, SeedableRng};
 use suregrasp_core::grasp::{
     offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram,
     squeeze_grasp_with, Analysis,
 };
-use suregrasp_core::part::Part;
+use suregrasp_core::{part::Part, push::push_stability};
+
+const SIZES: [usize; 5] = [3, 10, 100, 1000, 10000];
 
 /// A random convex polygon: `n` random angles on an ellipse, COF at the area centroid.
 fn random_convex(n: usize, seed: u64) -> Part {
@@ -24,9 +27,21 @@ fn random_convex(n: usize, seed: u64) -> Part {
     Part::new("random", &pts, None, 0.3).expect("valid part").0
 }
 
-fn bench(c: &mut Criterion) {
+fn push(c: &mut Criterion) {
+    let mut g = c.benchmark_group("push_stability");
+    for n in SIZES {
+        let part = random_convex(n, 7);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+            b.iter(|| push_stability(std::hint::black_box(p)))
+        });
+    }
+    g.finish();
+}
+
+fn all(c: &mut Criterion) {
     let mut g = c.benchmark_group("all_diagrams");
-    for n in [3usize, 10, 100, 1000, 10000] {
+    for n in SIZES {
         let part = random_convex(n, 7);
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
@@ -45,5 +60,5 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, push, all);
 criterion_main!(benches);
