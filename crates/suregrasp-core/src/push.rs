@@ -53,18 +53,62 @@ use crate::part::Part;
 use crate::region::{Region, Trapezoid};
 use std::collections::BTreeSet;
 
-/// Where a band's flow changes, as a function of delta.
+/// Where a band's flow property changes, as a function of delta.
 #[derive(Copy, Clone, Debug, PartialEq)]
 enum Switch {
     /// The property holds for every delta.
     Always,
     /// It holds for no delta.
     Never,
-    /// It changes at this delta (for `has_down`: holds above it; for `has_up`: below it).
+    /// It changes at this delta (a "down" property holds above it, an "up" one below it).
     At(f64),
 }
 
+impl Switch {
+    /// When does `clamp(delta + phi_c - 90, phi_c - a, phi_c + b) > lo` hold (nondecreasing
+    /// in delta, so: above some delta)?
+    fn above(phi_c: f64, a: f64, b: f64, lo: f64) -> Switch {
+        if phi_c - a > lo {
+            Switch::Always
+        } else if phi_c + b <= lo {
+            Switch::Never
+        } else {
+            Switch::At(lo - phi_c + 90.0)
+        }
+    }
+    /// When does `clamp(delta + phi_c - 90, phi_c - a, phi_c + b) < hi` hold (below some
+    /// delta)?
+    fn below(phi_c: f64, a: f64, b: f64, hi: f64) -> Switch {
+        if phi_c + b < hi {
+            Switch::Always
+        } else if phi_c - a >= hi {
+            Switch::Never
+        } else {
+            Switch::At(hi - phi_c + 90.0)
+        }
+    }
+    fn holds_above(self, delta: f64) -> bool {
+        match self {
+            Switch::Always => true,
+            Switch::Never => false,
+            Switch::At(d) => delta > d,
+        }
+    }
+    fn holds_below(self, delta: f64) -> bool {
+        match self {
+            Switch::Always => true,
+            Switch::Never => false,
+            Switch::At(d) => delta < d,
+        }
+    }
+}
+
 /// A vertex first-contact band in ascending phi order, with its rotation boundary.
+///
+/// With a friction interval `alpha in [alpha_lo, alpha_hi]` (Section VI) the boundary becomes
+/// a strip: the part surely turns down below `t_min` and surely up above `t_max`, and either
+/// way in between (the robust flow: `T` is nondecreasing in the friction cone's reach on each
+/// side). With one friction value both are the nominal `T_V`.
 #[derive(Copy, Clone, Debug)]
 pub struct Band {
     /// 0-based vertex index in the paper's numbering.
@@ -75,39 +119,64 @@ pub struct Band {
     pub hi: f64,
     /// Plane orientation whose normal points at the COF, in the band's branch.
     pub phi_c: f64,
-    alpha: f64,
-    down: Switch,
-    up: Switch,
+    alpha_lo: f64,
+    alpha_hi: f64,
+    /// Surely down just above `lo` (`t_min > lo`).
+    sure_down: Switch,
+    /// Possibly down just above `lo` (`t_max > lo`).
+    maybe_down: Switch,
+    /// Surely up just below `hi` (`t_max < hi`).
+    sure_up: Switch,
+    /// Possibly up just below `hi` (`t_min < hi`).
+    maybe_up: Switch,
 }
 
 impl Band {
-    /// `T_V(delta)`: below it the part turns clockwise (phi decreases), above it
-    /// counter-clockwise.
+    fn new(vertex: usize, lo: f64, hi: f64, phi_c: f64, alpha_lo: f64, alpha_hi: f64) -> Band {
+        Band {
+            vertex,
+            lo,
+            hi,
+            phi_c,
+            alpha_lo,
+            alpha_hi,
+            sure_down: Switch::above(phi_c, alpha_hi, alpha_lo, lo),
+            maybe_down: Switch::above(phi_c, alpha_lo, alpha_hi, lo),
+            sure_up: Switch::below(phi_c, alpha_lo, alpha_hi, hi),
+            maybe_up: Switch::below(phi_c, alpha_hi, alpha_lo, hi),
+        }
+    }
+    /// `T_V(delta)` at the lowest friction... precisely: below `t_min` the part turns clockwise
+    /// (phi decreases) for every friction in the interval.
+    pub fn t_min(&self, delta: f64) -> f64 {
+        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha_hi, self.phi_c + self.alpha_lo)
+    }
+    /// Above `t_max` the part turns counter-clockwise for every friction in the interval.
+    pub fn t_max(&self, delta: f64) -> f64 {
+        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha_lo, self.phi_c + self.alpha_hi)
+    }
+    /// The nominal rotation boundary `T_V(delta)` (equal to `t_min` and `t_max` for a single
+    /// friction value): below it the part turns clockwise, above it counter-clockwise.
     pub fn t(&self, delta: f64) -> f64 {
-        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha, self.phi_c + self.alpha)
+        self.t_min(delta)
     }
-    /// `T_V` clamped to the band: the flow boundary inside it.
-    pub fn c(&self, delta: f64) -> f64 {
-        self.t(delta).clamp(self.lo, self.hi)
+    /// `t_min` clamped to the band: the top of the surely-down part.
+    pub fn c_min(&self, delta: f64) -> f64 {
+        self.t_min(delta).clamp(self.lo, self.hi)
     }
-    fn has_down(&self, delta: f64) -> bool {
-        match self.down {
-            Switch::Always => true,
-            Switch::Never => false,
-            Switch::At(d) => delta > d,
-        }
+    /// `t_max` clamped to the band: the bottom of the surely-up part.
+    pub fn c_max(&self, delta: f64) -> f64 {
+        self.t_max(delta).clamp(self.lo, self.hi)
     }
-    fn has_up(&self, delta: f64) -> bool {
-        match self.up {
-            Switch::Always => true,
-            Switch::Never => false,
-            Switch::At(d) => delta < d,
-        }
-    }
-    /// Deltas where `c` bends, in `(0, 180)`.
+    /// Deltas where `c_min` or `c_max` bends, in `(0, 180)`.
     fn bends(&self) -> impl Iterator<Item = f64> + '_ {
-        let mut v = vec![90.0 - self.alpha, 90.0 + self.alpha];
-        for s in [self.down, self.up] {
+        let mut v = vec![
+            90.0 - self.alpha_lo,
+            90.0 + self.alpha_lo,
+            90.0 - self.alpha_hi,
+            90.0 + self.alpha_hi,
+        ];
+        for s in [self.sure_down, self.maybe_down, self.sure_up, self.maybe_up] {
             if let Switch::At(d) = s {
                 v.push(d);
             }
@@ -118,8 +187,12 @@ impl Band {
 
 /// The vertex bands of `part`, in ascending phi from 0 (band 0 is `V_1`'s, `(0, xi_n)`).
 pub fn bands(part: &Part) -> Vec<Band> {
+    bands_robust(part, part.alpha(), part.alpha())
+}
+
+/// The bands with friction angle anywhere in `[alpha_lo, alpha_hi]` (degrees).
+pub fn bands_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Vec<Band> {
     let n = part.len();
-    let alpha = part.alpha();
     let e1 = sub(part.vertex(1), part.vertex(0));
     (0..n)
         .map(|b| {
@@ -133,29 +206,7 @@ pub fn bands(part: &Part) -> Vec<Band> {
             let beta_c = cw_angle(e1, sub(part.cof(), part.vertex(vertex)));
             let mid = 0.5 * (lo + hi);
             let phi_c = mid + crate::numeric::norm180(beta_c + 90.0 - mid);
-            let down = if phi_c - alpha > lo {
-                Switch::Always
-            } else if phi_c + alpha <= lo {
-                Switch::Never
-            } else {
-                Switch::At(lo - phi_c + 90.0)
-            };
-            let up = if phi_c + alpha < hi {
-                Switch::Always
-            } else if phi_c - alpha >= hi {
-                Switch::Never
-            } else {
-                Switch::At(hi - phi_c + 90.0)
-            };
-            Band {
-                vertex,
-                lo,
-                hi,
-                phi_c,
-                alpha,
-                down,
-                up,
-            }
+            Band::new(vertex, lo, hi, phi_c, alpha_lo, alpha_hi)
         })
         .collect()
 }
@@ -179,38 +230,71 @@ struct Piece {
     upper: Side,
 }
 
+/// Which bands have which flow property at the current delta.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prop {
+    SureDown,
+    MaybeDown,
+    SureUp,
+    MaybeUp,
+}
+
 struct Sweep<'a> {
     bands: &'a [Band],
-    up: BTreeSet<usize>,
-    down: BTreeSet<usize>,
-    /// Edge positions (edge position `b` is the bottom edge of band `b`) that are stable.
+    sure_down: BTreeSet<usize>,
+    maybe_down: BTreeSet<usize>,
+    sure_up: BTreeSet<usize>,
+    maybe_up: BTreeSet<usize>,
+    /// Edge positions (edge position `b` is the bottom edge of band `b`) stable for every
+    /// friction value.
     stable: BTreeSet<usize>,
+    /// Edge positions stable for some friction value (equal to `stable` for one value).
+    maybe_stable: BTreeSet<usize>,
 }
 
 impl Sweep<'_> {
     fn n(&self) -> usize {
         self.bands.len()
     }
-    fn is_stable(&self, e: usize) -> bool {
-        self.down.contains(&e) && self.up.contains(&((e + self.n() - 1) % self.n()))
+    fn set(&mut self, p: Prop) -> &mut BTreeSet<usize> {
+        match p {
+            Prop::SureDown => &mut self.sure_down,
+            Prop::MaybeDown => &mut self.maybe_down,
+            Prop::SureUp => &mut self.sure_up,
+            Prop::MaybeUp => &mut self.maybe_up,
+        }
     }
-    /// First band at or above edge position `e` with an upward part.
+    fn below(&self, e: usize) -> usize {
+        (e + self.n() - 1) % self.n()
+    }
+    fn is_stable(&self, e: usize) -> bool {
+        self.sure_down.contains(&e) && self.sure_up.contains(&self.below(e))
+    }
+    fn is_maybe_stable(&self, e: usize) -> bool {
+        self.maybe_down.contains(&e) && self.maybe_up.contains(&self.below(e))
+    }
+    /// Top of the region of a stable edge at position `e`: the first band at or above it that
+    /// may turn up (its `c_min`).
     fn upper(&self, e: usize) -> Side {
-        match self.up.range(e..).next() {
+        match self.maybe_up.range(e..).next() {
             Some(&band) => Side { band, shift: 0.0 },
             None => Side {
-                band: *self.up.iter().next().expect("a stable edge has an up band"),
+                band: *self
+                    .maybe_up
+                    .iter()
+                    .next()
+                    .expect("a stable edge has an up band"),
                 shift: 360.0,
             },
         }
     }
-    /// First band below edge position `e` with a downward part.
+    /// Bottom: the first band below that may turn down (its `c_max`).
     fn lower(&self, e: usize) -> Side {
-        match self.down.range(..e).next_back() {
+        match self.maybe_down.range(..e).next_back() {
             Some(&band) => Side { band, shift: 0.0 },
             None => Side {
                 band: *self
-                    .down
+                    .maybe_down
                     .iter()
                     .next_back()
                     .expect("a stable edge has a down band"),
@@ -239,39 +323,60 @@ impl Sweep<'_> {
 /// Regions are labelled [`Label::Edge`] (the edge that ends flat against the plane) or
 /// [`Label::Rolls`] (no edge is stable at that delta: Figure 24).
 pub fn push_stability(part: &Part) -> Diagram {
-    let bands = bands(part);
+    push_stability_robust(part, part.alpha(), part.alpha())
+}
+
+/// The push-stability diagram guaranteed for every friction angle in `[alpha_lo, alpha_hi]`
+/// (degrees), exact (Section VI, "indeterminate stability", Figure 63).
+///
+/// A region of `e_k` holds the moves that end on `e_k` whatever the friction: `e_k` must be
+/// stable for every value, the flow above it surely down and below it surely up. Where the
+/// rotation sense depends on the friction value the move is in no region. The rolling region
+/// holds the deltas where no edge is stable for any value. With `alpha_lo == alpha_hi` this is
+/// [`push_stability`].
+pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagram {
+    let bands = bands_robust(part, alpha_lo, alpha_hi);
     let n = bands.len();
     let mut sweep = Sweep {
         bands: &bands,
-        up: BTreeSet::new(),
-        down: BTreeSet::new(),
+        sure_down: BTreeSet::new(),
+        maybe_down: BTreeSet::new(),
+        sure_up: BTreeSet::new(),
+        maybe_up: BTreeSet::new(),
         stable: BTreeSet::new(),
+        maybe_stable: BTreeSet::new(),
     };
     // State just after delta = 0: every switch lies in [90 - alpha, 90 + alpha] inside (0, 180).
+    let mut events: Vec<(f64, usize, Prop)> = Vec::new();
     for (b, band) in bands.iter().enumerate() {
-        if band.has_up(0.0) {
-            sweep.up.insert(b);
-        }
-        if band.has_down(0.0) {
-            sweep.down.insert(b);
+        for (p, sw, down) in [
+            (Prop::SureDown, band.sure_down, true),
+            (Prop::MaybeDown, band.maybe_down, true),
+            (Prop::SureUp, band.sure_up, false),
+            (Prop::MaybeUp, band.maybe_up, false),
+        ] {
+            let holds = if down {
+                sw.holds_above(0.0)
+            } else {
+                sw.holds_below(0.0)
+            };
+            if holds {
+                sweep.set(p).insert(b);
+            }
+            if let Switch::At(d) = sw {
+                events.push((d, b, p));
+            }
         }
     }
     for e in 0..n {
         if sweep.is_stable(e) {
             sweep.stable.insert(e);
         }
-    }
-    // Events: (delta, band, is_down_switch).
-    let mut events: Vec<(f64, usize, bool)> = Vec::new();
-    for (b, band) in bands.iter().enumerate() {
-        if let Switch::At(d) = band.down {
-            events.push((d, b, true));
-        }
-        if let Switch::At(d) = band.up {
-            events.push((d, b, false));
+        if sweep.is_maybe_stable(e) {
+            sweep.maybe_stable.insert(e);
         }
     }
-    events.sort_by(|a, b| a.0.total_cmp(&b.0));
+    events.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.2.cmp(&b.2)));
 
     // Open regions by edge position: their pieces so far.
     let mut open: std::collections::HashMap<usize, Vec<Piece>> = Default::default();
@@ -288,7 +393,7 @@ pub fn push_stability(part: &Part) -> Diagram {
         );
     }
     let mut rolling: Vec<(f64, f64)> = Vec::new();
-    let mut roll_start = if sweep.stable.is_empty() {
+    let mut roll_start = if sweep.maybe_stable.is_empty() {
         Some(0.0)
     } else {
         None
@@ -315,12 +420,12 @@ pub fn push_stability(part: &Part) -> Diagram {
         for &(_, b, _) in batch {
             near(&sweep, b, &mut touched);
         }
-        for &(_, b, is_down) in batch {
-            if is_down {
-                sweep.down.insert(b);
-            } else {
-                sweep.up.remove(&b);
-            }
+        for &(_, b, p) in batch {
+            // Down properties switch on as delta grows, up properties off (T is nondecreasing).
+            match p {
+                Prop::SureDown | Prop::MaybeDown => sweep.set(p).insert(b),
+                Prop::SureUp | Prop::MaybeUp => sweep.set(p).remove(&b),
+            };
         }
         for &(_, b, _) in batch {
             for e in [b, (b + 1) % n] {
@@ -328,6 +433,11 @@ pub fn push_stability(part: &Part) -> Diagram {
                     sweep.stable.insert(e);
                 } else {
                     sweep.stable.remove(&e);
+                }
+                if sweep.is_maybe_stable(e) {
+                    sweep.maybe_stable.insert(e);
+                } else {
+                    sweep.maybe_stable.remove(&e);
                 }
             }
         }
@@ -369,7 +479,7 @@ pub fn push_stability(part: &Part) -> Diagram {
                 (None, false) => {}
             }
         }
-        match (roll_start, sweep.stable.is_empty()) {
+        match (roll_start, sweep.maybe_stable.is_empty()) {
             (None, true) => roll_start = Some(d),
             (Some(s), false) => {
                 rolling.push((s, d));
@@ -412,16 +522,25 @@ pub fn push_stability(part: &Part) -> Diagram {
                 let t = Trapezoid {
                     d0: w[0],
                     d1: w[1],
-                    lo0: lb.c(w[0]) + p.lower.shift,
-                    lo1: lb.c(w[1]) + p.lower.shift,
-                    hi0: ub.c(w[0]) + p.upper.shift,
-                    hi1: ub.c(w[1]) + p.upper.shift,
+                    lo0: lb.c_max(w[0]) + p.lower.shift,
+                    lo1: lb.c_max(w[1]) + p.lower.shift,
+                    hi0: ub.c_min(w[0]) + p.upper.shift,
+                    hi1: ub.c_min(w[1]) + p.upper.shift,
                 };
+                // A divergent line is the top of one region and the bottom of the next; with a
+                // friction interval the two differ and both are drawn.
                 boundaries.push(Boundary::wrapped(
                     BoundaryKind::Divergent,
                     [t.d0, t.hi0],
                     [t.d1, t.hi1],
                 ));
+                if alpha_lo != alpha_hi {
+                    boundaries.push(Boundary::wrapped(
+                        BoundaryKind::Divergent,
+                        [t.d0, t.lo0],
+                        [t.d1, t.lo1],
+                    ));
+                }
                 traps.push(t);
             }
         }
@@ -465,7 +584,7 @@ pub fn push_stability(part: &Part) -> Diagram {
     }
     Diagram {
         kind: DiagramKind::PushStability,
-        alpha: part.alpha(),
+        alpha: alpha_lo,
         regions,
         boundaries,
     }
