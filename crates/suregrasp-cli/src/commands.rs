@@ -17,12 +17,12 @@ use suregrasp_core::region::Region;
 use suregrasp_core::report::{self, DiagramReport, FeatureRef};
 use suregrasp_core::{grasp, plan as planner};
 
-fn bad(msg: String) -> anyhow::Error {
+pub(crate) fn bad(msg: String) -> anyhow::Error {
     anyhow::Error::new(BadInput(msg))
 }
 
 /// Validate a `--mu` value.
-fn check_mu(mu: Option<f64>) -> Result<Option<f64>> {
+pub(crate) fn check_mu(mu: Option<f64>) -> Result<Option<f64>> {
     match mu {
         Some(m) if !(m.is_finite() && m >= 0.0) => {
             Err(bad(format!("--mu: {}", PartError::BadMu { mu: m })))
@@ -32,7 +32,7 @@ fn check_mu(mu: Option<f64>) -> Result<Option<f64>> {
 }
 
 /// Validate an angle given on the command line.
-fn check_angle(flag: &str, v: f64) -> Result<f64> {
+pub(crate) fn check_angle(flag: &str, v: f64) -> Result<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -43,7 +43,7 @@ fn check_angle(flag: &str, v: f64) -> Result<f64> {
 }
 
 /// Read, validate and build the part in `path`; warnings go to stderr.
-fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
+pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
     let label = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
@@ -83,7 +83,7 @@ fn documents(part: &Part, diagram: &Diagram) -> Result<(String, String)> {
 }
 
 /// Both paths name one existing file.
-fn same_file(a: &Path, b: &Path) -> bool {
+pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
     match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
         (Ok(a), Ok(b)) => a == b,
         _ => false,

@@ -8,6 +8,8 @@ mod commands;
 mod examples;
 mod output;
 mod partfile;
+mod simulate;
+mod validate;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -49,6 +51,10 @@ enum Command {
     Demo(DemoArgs),
     /// List the built-in example parts, or copy their files out.
     Parts(PartsArgs),
+    /// Run one move in the physics simulation and tell what happened (one line of JSON).
+    Simulate(simulate::SimulateArgs),
+    /// Check the diagrams against the physics simulation on sampled moves.
+    Validate(validate::ValidateArgs),
 }
 
 /// Which diagram to compute.
@@ -164,6 +170,8 @@ fn main() -> ExitCode {
         Command::Plan(a) => commands::plan(&a, &mut out),
         Command::Demo(a) => commands::demo(&a, &mut out),
         Command::Parts(a) => commands::parts(&a, &mut out),
+        Command::Simulate(a) => simulate::simulate(&a, &mut out),
+        Command::Validate(a) => validate::validate(&a, &mut out),
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,238 @@
+//! End-to-end tests of `suregrasp simulate` and `suregrasp validate`.
+
+use serde_json::Value;
+use std::fs;
+use std::path::Path;
+use std::process::Command;
+
+struct Run {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn run(args: &[&str]) -> Run {
+    let out = Command::new(env!("CARGO_BIN_EXE_suregrasp"))
+        .args(args)
+        .output()
+        .expect("run suregrasp");
+    Run {
+        code: out.status.code().expect("exit code"),
+        stdout: String::from_utf8(out.stdout).expect("utf-8 stdout"),
+        stderr: String::from_utf8(out.stderr).expect("utf-8 stderr"),
+    }
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../parts")
+        .join(format!("{name}.json"))
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn simulate(extra: &[&str]) -> Value {
+    let mut args = vec!["simulate"];
+    args.extend_from_slice(extra);
+    let r = run(&args);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert_eq!(r.stdout.lines().count(), 1, "one line: {}", r.stdout);
+    serde_json::from_str(&r.stdout).expect("simulate prints JSON")
+}
+
+#[test]
+fn simulate_a_push_prints_the_outcome_in_the_querys_shape() {
+    let tri = example("triangle");
+    let j = simulate(&[&tri, "--motion", "push", "--phi", "230", "--delta", "45"]);
+    assert_eq!(j["motion"], "push");
+    assert_eq!(j["phi"], 230.0);
+    assert_eq!(j["delta"], 45.0);
+    assert_eq!(j["mu"], 0.25);
+    assert_eq!(j["table_mu"], 0.3);
+    assert_eq!(j["state"], "stable");
+    assert_eq!(j["rolls"], false);
+    assert_eq!(j["outcome"]["plane1"]["edge"], 2);
+    assert_eq!(j["outcome"]["plane1"]["input"], serde_json::json!([1, 2]));
+    let phi = j["outcome"]["final_phi"].as_f64().unwrap();
+    assert!((phi - 199.654).abs() < 0.2, "{phi}");
+    // The prediction is the query's answer, and they agree.
+    assert_eq!(j["prediction"]["outcome"]["plane1"]["edge"], 2);
+    assert_eq!(j["agrees"], true);
+    let t = &j["trajectory"];
+    assert!(t["steps"].as_u64().unwrap() > 100);
+    assert!(t["rotation_deg"].as_f64().unwrap() < -25.0);
+    assert!(t["normal_travel_m"].as_f64().unwrap() > 0.0);
+    assert!(j["wall_ms"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn simulate_detects_rolling_and_takes_the_table_friction() {
+    let oct = example("octagon");
+    let j = simulate(&[
+        &oct,
+        "--motion",
+        "push",
+        "--phi",
+        "10",
+        "--delta",
+        "30",
+        "--table-mu",
+        "0.6",
+    ]);
+    assert_eq!(j["state"], "rolling");
+    assert_eq!(j["rolls"], true);
+    assert_eq!(j["table_mu"], 0.6);
+    assert_eq!(j["prediction"]["rolls"], true);
+    assert_eq!(j["agrees"], true);
+}
+
+#[test]
+fn simulate_a_square_pushed_flat_stays_flat_and_mu_can_be_replaced() {
+    let sq = example("square");
+    let j = simulate(&[
+        &sq, "--motion", "push", "--phi", "0", "--delta", "90", "--mu", "0.5",
+    ]);
+    assert_eq!(j["mu"], 0.5);
+    assert_eq!(j["state"], "stable");
+    assert_eq!(j["outcome"]["plane1"]["edge"], 1);
+    assert!(j["trajectory"]["rotation_deg"].as_f64().unwrap().abs() < 0.1);
+}
+
+#[test]
+fn simulate_writes_snapshots_as_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("push.svg");
+    let tri = example("triangle");
+    let j = simulate(&[
+        &tri,
+        "--motion",
+        "push",
+        "--phi",
+        "100",
+        "--delta",
+        "90",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(j["state"], "stable");
+    let text = fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"));
+    assert!(text.contains("triangle: push, phi 100.00, delta 90.00: stable on e3"));
+    assert!(text.matches("<polygon").count() >= 3);
+}
+
+#[test]
+fn simulate_refuses_what_it_cannot_do() {
+    let tri = example("triangle");
+    for m in ["squeeze", "offset", "offset2", "push-grasp"] {
+        let r = run(&[
+            "simulate", &tri, "--motion", m, "--phi", "0", "--delta", "90", "--delay", "5",
+        ]);
+        assert_eq!(r.code, 2, "{m}");
+        assert_eq!(
+            r.stderr.trim(),
+            format!("error: --motion {m}: not simulated yet: only pushes run in the physics check so far")
+        );
+        assert!(r.stdout.is_empty());
+    }
+    let cases: &[(&[&str], &str)] = &[
+        (&["--delta", "0"], "--delta: a push moves into the part"),
+        (&["--delta", "180"], "--delta: a push moves into the part"),
+        (&["--delta", "nan"], "--delta: expected a finite number"),
+        (&["--delta", "90", "--delay", "3"], "--delay applies only"),
+        (&["--delta", "90", "--mu", "-1"], "--mu:"),
+        (&["--delta", "90", "--table-mu", "-0.5"], "--table-mu:"),
+    ];
+    for (extra, msg) in cases {
+        let mut args = vec!["simulate", &tri, "--motion", "push", "--phi", "0"];
+        args.extend_from_slice(extra);
+        let r = run(&args);
+        assert_eq!(r.code, 2, "{extra:?}: {}", r.stderr);
+        assert!(r.stderr.contains(msg), "{extra:?}: {}", r.stderr);
+    }
+    let r = run(&[
+        "simulate",
+        "no-such.json",
+        "--motion",
+        "push",
+        "--phi",
+        "0",
+        "--delta",
+        "90",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("cannot read the part file"));
+    let r = run(&[
+        "simulate", &tri, "--motion", "push", "--phi", "0", "--delta", "90", "--svg", &tri,
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("refusing to overwrite it"));
+}
+
+/// The JSON report without its wall-clock numbers.
+fn without_timing(mut v: Value) -> Value {
+    v.as_object_mut().unwrap().remove("timing");
+    v
+}
+
+#[test]
+fn validate_prints_tables_and_the_same_seed_gives_the_same_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let mut reports = Vec::new();
+    for (i, jobs) in ["2", "1"].iter().enumerate() {
+        let json = dir.path().join(format!("v{i}.json"));
+        let r = run(&[
+            "validate",
+            &tri,
+            "--samples",
+            "10",
+            "--seed",
+            "11",
+            "--jobs",
+            jobs,
+            "--json",
+            json.to_str().unwrap(),
+        ]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        // No progress bar when stderr is not a terminal.
+        assert!(r.stderr.is_empty(), "{}", r.stderr);
+        assert!(r.stdout.contains(
+            "## triangle: push-stability (10 moves: 6 deep, 3 near, 1 on boundaries; seed 11)"
+        ));
+        assert!(r.stdout.contains("| predicted \\ simulated |"));
+        assert!(r
+            .stdout
+            .contains("| margin (degrees) | moves | agree | agreement |"));
+        assert!(r
+            .stdout
+            .contains("more than 3 degrees inside: 6/6 (100.0%)"));
+        assert!(r.stdout.contains("Timing: 10 moves in"));
+        assert!(r.stdout.contains(&format!("wrote {}", json.display())));
+        let v: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+        assert_eq!(v["schema"], "suregrasp/1");
+        assert_eq!(v["kind"], "validation");
+        assert_eq!(v["diagrams"][0]["diagram"], "push-stability");
+        assert_eq!(v["diagrams"][0]["trials"].as_array().unwrap().len(), 10);
+        assert_eq!(v["timing"]["moves"], 10);
+        reports.push(without_timing(v));
+    }
+    assert_eq!(reports[0], reports[1]);
+}
+
+#[test]
+fn validate_refuses_bad_options() {
+    let tri = example("triangle");
+    for (extra, msg) in [
+        (vec!["--samples", "0"], "--samples: must be at least 1"),
+        (vec!["--jobs", "0"], "--jobs: must be at least 1"),
+        (vec!["--table-mu", "-1"], "--table-mu:"),
+        (vec!["--json", tri.as_str()], "refusing to overwrite it"),
+    ] {
+        let mut args = vec!["validate", tri.as_str()];
+        args.extend(extra.iter().copied());
+        let r = run(&args);
+        assert_eq!(r.code, 2, "{extra:?}: {}", r.stderr);
+        assert!(r.stderr.contains(msg), "{extra:?}: {}", r.stderr);
+    }
+}

@@ -1,0 +1,376 @@
+//! # suregrasp-sim
+//!
+//! Physics validation for suregrasp: runs a grasping move in rapier3d (an independent rigid-body
+//! engine, not a re-implementation of the analysis) and reads off what happened, so that the
+//! analysis's predicted outcomes can be checked against simulated ones.
+//!
+//! The part is a prism lying on a table (gravity along -z) with its centre of mass above the
+//! COF, so the table's support pressure has its centre at the COF; fingers are long, thin
+//! kinematic boxes that never touch the table and move slowly at constant velocity. The
+//! analysis says the table's friction coefficient does not matter, so it is a free parameter
+//! here ([`Friction::table_mu`]).
+//!
+//! Only one-finger pushes are simulated today ([`Motion::Push`]); the two-finger motions are
+//! named so that callers can ask for them and get [`SimError::NotAvailable`] until the squeeze
+//! analysis lands.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`world`] | the rapier world: table, part, fingers, settings applied |
+//! | [`push`] | one push: placement, push length, settling, outcome |
+//! | [`validate`] | sampling moves across a diagram and comparing predicted with simulated outcomes |
+//!
+//! This crate prints nothing and reads no files.
+//!
+//! # Modelling choices of the test harness
+//!
+//! Neither changes what the analysis predicts (a quasi-static outcome depends neither on the
+//! part's inertia nor, in the planar model, on the height of the push); both make rapier's
+//! result closer to that model. They are choices of the harness, not properties of real parts.
+//!
+//! * **Inflated inertia: yaw x100, tilt x10** ([`Settings::yaw_inertia_factor`],
+//!   [`Settings::tilt_inertia_factor`]). rapier solves friction per contact point (a 2x2 block
+//!   solve, then a cap on the magnitude), so at a sliding support the friction force points
+//!   along `-K v`, K being the contact's effective-mass matrix, rather than along `-v`. K is
+//!   `1/m` plus angular terms: `r^2 / I_yaw` for a support point at distance `r` from the centre
+//!   of mass, and `z^2 / I_tilt` because the supports lie `z` (half the height) below it. At
+//!   natural inertia both terms reach about 40% of `1/m` (for the regression triangle), which
+//!   distorts the table's friction law enough to flip the rotation sense of some pushes (the
+//!   regression case in `tests/bias_regression.rs`). The notes this harness started from
+//!   inflated the yaw inertia about 10x; here that left the regression case undecided (+0.06
+//!   degrees after 10 mm where Mason's rule says clockwise) and a validation disagreement 6.6
+//!   degrees inside a region, and the tilt term mattered as much as the yaw term. With yaw
+//!   x100 and tilt x10 both terms are about 4% of `1/m`. (Much more, yaw x1000, makes the
+//!   part sluggish: it lags the quasi-static motion and many settling moves end still
+//!   turning.)
+//! * **The finger pushes low: 1 to 5 mm above the table on a 20 mm prism**
+//!   ([`Settings::finger_band`]). The finger's push at height `z_f` and the table's friction
+//!   at `z = 0` form a couple that shifts the centre of the support pressure, and so the
+//!   effective COF, by up to `mu_table * z_f` along the push: a real effect of a finite-height
+//!   part that the planar analysis leaves out. With the finger's force centred about 3 mm up,
+//!   the shift stays under about 2.4 mm on a 10 cm part; pushing at mid-height (10 mm) it
+//!   would reach 8 mm for a table mu of 0.8. (On 200 triangle moves, the mid-height finger
+//!   gave two disagreements 2.4 and 2.6 degrees inside regions that the low finger does not.)
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::part::Part;
+//! use suregrasp_sim::{simulate, End, Friction, Motion, Move, Settings, Touch};
+//! let (square, _) = Part::new("square", &[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, 0.25).unwrap();
+//! // Pushed straight with the finger 10 degrees off e1, the square turns flat onto e1.
+//! let mv = Move { motion: Motion::Push, phi: 10.0, delta: 90.0, delay: None };
+//! let r = simulate(&square, &mv, Friction { finger_mu: 0.25, table_mu: 0.3 }, &Settings::default()).unwrap();
+//! assert_eq!(r.end, End::Stable);
+//! assert_eq!(r.fingers[0], Touch::Edge { edge: 0 });
+//! ```
+
+pub mod push;
+pub mod validate;
+pub mod world;
+
+use serde::Serialize;
+use suregrasp_core::part::Part;
+use world::Pose2;
+
+/// Settings of the simulation. [`Settings::default`] holds the values found to make rapier
+/// 0.36 quasi-static; lengths relative to the part are in part diameters (the largest distance
+/// between two vertices), so results do not depend on the part file's units.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Settings {
+    /// The part is scaled so that its diameter is this long, metres (0.10).
+    pub size_m: f64,
+    /// Prism height, metres (0.02).
+    pub height_m: f64,
+    /// Part mass, kg (0.06).
+    pub mass_kg: f64,
+    /// Factor on the part's yaw inertia (100): see "Modelling choices" in the crate docs.
+    pub yaw_inertia_factor: f64,
+    /// Factor on the part's tilt inertias, about the horizontal axes (10): see "Modelling
+    /// choices".
+    pub tilt_inertia_factor: f64,
+    /// Finger speed, m/s (0.015: at most 1.5 cm/s keeps rapier quasi-static).
+    pub finger_speed: f64,
+    /// Finger thickness, metres (0.002).
+    pub finger_thickness_m: f64,
+    /// The finger spans this band of the part's height, as fractions (0.05 to 0.25, i.e. 1 to
+    /// 5 mm: low, see "Modelling choices", and never touching the table).
+    pub finger_band: [f64; 2],
+    /// Half-side of the table slab, metres (50).
+    pub table_half_extent_m: f64,
+    /// Time step, seconds (1/240).
+    pub dt: f64,
+    /// Solver iterations per step (8).
+    pub solver_iterations: usize,
+    /// rapier's `length_unit` (0.01 for a part of about 10 cm).
+    pub length_unit: f64,
+    /// The part collider's friction (10). With the `Min` combine rule everywhere, contacts get
+    /// the finger's or the table's coefficient exactly.
+    pub part_friction: f64,
+    /// Time the part rests on the table before the finger moves, seconds (0.25).
+    pub settle_s: f64,
+    /// Initial gap between finger and part, in part diameters (0.01).
+    pub gap_size: f64,
+    /// Push length: normal finger travel after first contact, in part diameters.
+    pub max_travel: f64,
+    /// An edge flat on the finger and turning less than `still_deg` over this much normal
+    /// travel (part diameters) has settled; the same window decides "still turning" at the end.
+    pub settle_window: f64,
+    /// Rotation (degrees) below which the part counts as not turning over a window.
+    pub still_deg: f64,
+    /// A vertex closer than this to the finger's face (part diameters) touches it.
+    pub touch_tol: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Settings {
+        Settings {
+            size_m: 0.10,
+            height_m: 0.02,
+            mass_kg: 0.06,
+            yaw_inertia_factor: 100.0,
+            tilt_inertia_factor: 10.0,
+            finger_speed: 0.015,
+            finger_thickness_m: 0.002,
+            finger_band: [0.05, 0.25],
+            table_half_extent_m: 50.0,
+            dt: 1.0 / 240.0,
+            solver_iterations: 8,
+            length_unit: 0.01,
+            part_friction: 10.0,
+            settle_s: 0.25,
+            gap_size: 0.01,
+            max_travel: 4.0,
+            settle_window: 0.1,
+            still_deg: 0.05,
+            touch_tol: 0.002,
+        }
+    }
+}
+
+/// Friction coefficients of a simulated move.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Friction {
+    /// Finger-part coefficient (the analysis's mu).
+    pub finger_mu: f64,
+    /// Table-part coefficient (the analysis says it does not matter).
+    pub table_mu: f64,
+}
+
+impl Friction {
+    fn check(&self) -> Result<(), SimError> {
+        for (name, v) in [("finger", self.finger_mu), ("table", self.table_mu)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(SimError::BadMove(format!(
+                    "the {name} friction coefficient must be a finite number >= 0, got {v}"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The moves of the analysis. Only [`Motion::Push`] can be simulated so far.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Motion {
+    /// One finger pushing.
+    Push,
+    /// Two parallel fingers closing.
+    Squeeze,
+    /// Squeeze with the second finger arriving late (`delay`).
+    Offset,
+    /// Offset squeeze, the other finger late.
+    Offset2,
+    /// Push, then squeeze.
+    PushGrasp,
+}
+
+impl Motion {
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Motion::Push => "push",
+            Motion::Squeeze => "squeeze",
+            Motion::Offset => "offset",
+            Motion::Offset2 => "offset2",
+            Motion::PushGrasp => "push-grasp",
+        }
+    }
+    /// Number of fingers the motion uses.
+    pub fn fingers(self) -> usize {
+        match self {
+            Motion::Push => 1,
+            _ => 2,
+        }
+    }
+}
+
+/// One move to simulate: the paper's `(phi, delta)` and, for two-finger motions, the delay
+/// between the fingers' contacts.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Move {
+    /// Which motion.
+    pub motion: Motion,
+    /// Finger-plane orientation, degrees clockwise from e1.
+    pub phi: f64,
+    /// Motion direction, degrees counter-clockwise from the plane, `0 < delta < 180`.
+    pub delta: f64,
+    /// Two-finger motions: how much later (millimetres of finger travel in the simulation) the
+    /// second finger starts. Not used by pushes.
+    pub delay: Option<f64>,
+}
+
+/// Why a move could not be simulated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// The motion needs an analysis that does not exist yet.
+    #[error("--motion {}: not simulated yet: only pushes run in the physics check so far", .0.name())]
+    NotAvailable(Motion),
+    /// The move's parameters are invalid.
+    #[error("{0}")]
+    BadMove(String),
+}
+
+/// How a move ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum End {
+    /// Settled: an edge flat against the finger and not turning.
+    Stable,
+    /// Still turning when the push ended.
+    Rolling,
+    /// Neither settled nor turning (e.g. balanced on a vertex).
+    Unsettled,
+    /// Two fingers, each on a vertex, jammed (squeeze only; never produced yet).
+    Wedged,
+}
+
+impl End {
+    /// The name used in JSON and tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            End::Stable => "stable",
+            End::Rolling => "rolling",
+            End::Unsettled => "unsettled",
+            End::Wedged => "wedged",
+        }
+    }
+}
+
+/// What touches a finger at the end (0-based indices in the paper's numbering).
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Touch {
+    /// Edge `edge` lies flat on the finger (both its vertices touch).
+    Edge {
+        /// 0-based edge index.
+        edge: usize,
+    },
+    /// Only this vertex touches.
+    Vertex {
+        /// 0-based vertex index.
+        vertex: usize,
+    },
+    /// Nothing touches.
+    None,
+    /// More than one edge's worth of vertices touch (should not happen for a convex part).
+    Several {
+        /// 0-based vertex indices.
+        vertices: Vec<usize>,
+    },
+}
+
+/// Numbers describing how a move went.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Trajectory {
+    /// Time steps taken, including the initial rest.
+    pub steps: usize,
+    /// Simulated time, seconds.
+    pub sim_time_s: f64,
+    /// Normal finger travel before first contact, metres (absent if the finger never touched).
+    pub first_contact_travel_m: Option<f64>,
+    /// Normal finger travel from first contact to the end, metres.
+    pub normal_travel_m: f64,
+    /// Normal travel (after first contact) at which the settled edge became flat for good.
+    pub settled_after_m: Option<f64>,
+    /// Part rotation from first contact to the end, degrees, counter-clockwise positive (equal
+    /// to the change of phi).
+    pub rotation_deg: f64,
+    /// Rotation over the last settling window, degrees (absolute range).
+    pub turn_last_window_deg: f64,
+    /// Part displacement along the finger relative to the finger, metres.
+    pub slide_along_finger_m: f64,
+    /// Largest tilt of the part from upright, degrees.
+    pub max_tilt_deg: f64,
+    /// Largest height change of the part, metres.
+    pub max_lift_m: f64,
+    /// Largest finger-part penetration seen after first contact, metres.
+    pub max_penetration_m: f64,
+    /// The part left the finger after first contact.
+    pub lost_contact: bool,
+    /// Metres per part-file unit.
+    pub scale_m_per_unit: f64,
+}
+
+/// The poses at one moment, for drawings.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Snapshot {
+    /// Simulated time, seconds.
+    pub time_s: f64,
+    /// Normal finger travel after first contact, metres.
+    pub normal_travel: f64,
+    /// The part's pose (table frame).
+    pub part: Pose2,
+    /// Middle of each finger's contact face (table frame, metres).
+    pub finger_faces: Vec<[f64; 2]>,
+}
+
+/// The result of a simulated move.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MoveResult {
+    /// How it ended.
+    pub end: End,
+    /// Orientation phi of the part relative to finger 1 at the end, degrees in `[0, 360)`.
+    pub final_phi: f64,
+    /// What touches each finger at the end.
+    pub fingers: Vec<Touch>,
+    /// For an edge flat on finger 1: `|final_phi - xi|`, degrees.
+    pub edge_error_deg: Option<f64>,
+    /// Numbers about the run.
+    pub trajectory: Trajectory,
+    /// Poses over the run (first at rest, then at first contact, then regularly, and the end).
+    #[serde(skip)]
+    pub snapshots: Vec<Snapshot>,
+}
+
+impl MoveResult {
+    /// The edge flat on finger 1 in a stable end, if any.
+    pub fn stable_edge(&self) -> Option<usize> {
+        match (self.end, self.fingers.first()) {
+            (End::Stable, Some(Touch::Edge { edge })) => Some(*edge),
+            _ => None,
+        }
+    }
+}
+
+/// Simulate one move of `part`; the finger-part coefficient is `friction.finger_mu` (usually
+/// `part.mu()`).
+pub fn simulate(
+    part: &Part,
+    mv: &Move,
+    friction: Friction,
+    settings: &Settings,
+) -> Result<MoveResult, SimError> {
+    match mv.motion {
+        Motion::Push => {
+            if mv.delay.is_some() {
+                return Err(SimError::BadMove(
+                    "--delay applies only to two-finger motions".into(),
+                ));
+            }
+            push::simulate_push(part, mv.phi, mv.delta, friction, settings)
+        }
+        other => Err(SimError::NotAvailable(other)),
+    }
+}

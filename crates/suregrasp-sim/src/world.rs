@@ -1,0 +1,299 @@
+//! The rapier3d world: a table, the part as a prism lying on it, and kinematic fingers.
+//!
+//! Everything here is in the **table frame**, metres and radians, z up, the table's top at
+//! `z = 0`. The part's body frame is its own polygon frame (scaled to metres): the body
+//! origin is the polygon's origin at table height, so a body pose `(x, y, yaw)` maps a polygon
+//! point `p` to `R(yaw) p + (x, y)`.
+//!
+//! The settings are the ones found to make rapier 0.36 behave quasi-statically (see
+//! [`crate::Settings`]): Coulomb friction per contact point, the `Min` combine rule on every
+//! collider with a high part friction (so finger-part contacts get exactly the finger's
+//! coefficient and table-part contacts the table's), density-free colliders with the mass
+//! properties given explicitly (centre of mass above the COF), and the part's yaw inertia
+//! inflated.
+
+use crate::Settings;
+use rapier3d_f64::prelude::*;
+
+/// A finger: a long, thin box whose contact face is a vertical plane, moving at constant
+/// velocity. It spans the height band `Settings::finger_band` of the part and never touches
+/// the table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FingerSpec {
+    /// Direction `d` of the finger's contact face (unit vector, table frame). The part lies to
+    /// the left of `d`: the face's normal towards the part is `d` turned counter-clockwise by
+    /// 90 degrees.
+    pub dir: [f64; 2],
+    /// A point on the contact face (table frame, metres) at the finger's middle.
+    pub face_point: [f64; 2],
+    /// Half the finger's length along `d`, metres.
+    pub half_length: f64,
+    /// Velocity (table frame, m/s) once the finger starts moving.
+    pub velocity: [f64; 2],
+}
+
+impl FingerSpec {
+    /// The face's normal towards the part.
+    pub fn normal(&self) -> [f64; 2] {
+        [-self.dir[1], self.dir[0]]
+    }
+}
+
+/// The part in the simulation: its outline in its body frame (metres, counter-clockwise) and
+/// the COF, where the centre of mass is put.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimPart {
+    /// Vertices, body frame, metres, counter-clockwise.
+    pub vertices: Vec<[f64; 2]>,
+    /// Centre of friction = projection of the centre of mass, body frame, metres.
+    pub cof: [f64; 2],
+}
+
+/// A planar pose: translation and counter-clockwise yaw (radians).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Pose2 {
+    /// x, metres.
+    pub x: f64,
+    /// y, metres.
+    pub y: f64,
+    /// Counter-clockwise yaw, radians.
+    pub yaw: f64,
+}
+
+impl Pose2 {
+    /// Map a body-frame point to the table frame.
+    pub fn apply(&self, p: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        [c * p[0] - s * p[1] + self.x, s * p[0] + c * p[1] + self.y]
+    }
+}
+
+/// The state of the part read back from the world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PartState {
+    /// Planar pose (the body's x axis projected on the table gives the yaw).
+    pub pose: Pose2,
+    /// Tilt of the body's z axis from vertical, radians.
+    pub tilt: f64,
+    /// Height of the body origin above the table, metres.
+    pub z: f64,
+    /// Yaw rate, rad/s.
+    pub yaw_rate: f64,
+}
+
+/// Mass properties of the prism: mass, centre of mass above the COF at half height, principal
+/// inertia about it.
+pub fn mass_properties(part: &SimPart, settings: &Settings) -> MassProperties {
+    let (area, jxx, jyy) = second_moments(&part.vertices, part.cof);
+    let m = settings.mass_kg;
+    let h = settings.height_m;
+    // Natural inertia: a uniform plate's second moments taken about the COF (where the centre
+    // of mass is put), plus the prism's height for the tilt axes. The product of inertia is
+    // left out (principal axes along the body axes): a quasi-static outcome does not depend on
+    // the inertia, the harness only needs a plausible one, which the factors then inflate.
+    let ixx = m * (jxx / area + h * h / 12.0) * settings.tilt_inertia_factor;
+    let iyy = m * (jyy / area + h * h / 12.0) * settings.tilt_inertia_factor;
+    let izz = m * (jxx + jyy) / area * settings.yaw_inertia_factor;
+    MassProperties::new(
+        Vector::new(part.cof[0], part.cof[1], 0.5 * h),
+        m,
+        Vector::new(ixx, iyy, izz),
+    )
+}
+
+/// `(area, integral of y^2, integral of x^2)` of a counter-clockwise polygon, coordinates taken
+/// relative to `o`.
+fn second_moments(pts: &[[f64; 2]], o: [f64; 2]) -> (f64, f64, f64) {
+    let n = pts.len();
+    let (mut a, mut ix, mut iy) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        let (x0, y0) = (pts[i][0] - o[0], pts[i][1] - o[1]);
+        let (x1, y1) = (pts[(i + 1) % n][0] - o[0], pts[(i + 1) % n][1] - o[1]);
+        let c = x0 * y1 - x1 * y0;
+        a += c;
+        ix += c * (y0 * y0 + y0 * y1 + y1 * y1);
+        iy += c * (x0 * x0 + x0 * x1 + x1 * x1);
+    }
+    (a / 2.0, ix / 12.0, iy / 12.0)
+}
+
+/// The world with its handles.
+pub struct Scene {
+    world: PhysicsWorld,
+    part: RigidBodyHandle,
+    fingers: Vec<(RigidBodyHandle, FingerSpec)>,
+    half_thickness: f64,
+    started: bool,
+}
+
+impl Scene {
+    /// Build the world: the part at `pose` resting on the table, the fingers at rest.
+    pub fn new(
+        part: &SimPart,
+        pose: Pose2,
+        fingers: &[FingerSpec],
+        finger_mu: f64,
+        table_mu: f64,
+        settings: &Settings,
+    ) -> Scene {
+        let mut world = PhysicsWorld {
+            gravity: Vector::new(0.0, 0.0, -9.81),
+            ..PhysicsWorld::default()
+        };
+        let ip = &mut world.integration_parameters;
+        ip.dt = settings.dt;
+        ip.num_solver_iterations = settings.solver_iterations;
+        ip.length_unit = settings.length_unit;
+        ip.friction_model = FrictionModel::Coulomb;
+        ip.contact_recycling = false;
+
+        // The table: a fixed slab with its top at z = 0, large enough for any push.
+        let half = settings.table_half_extent_m;
+        world.insert(
+            RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.05)),
+            ColliderBuilder::cuboid(half, half, 0.05)
+                .friction(table_mu)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0),
+        );
+
+        // The part: a prism of the polygon, height h, bottom on the table.
+        let h = settings.height_m;
+        let pts: Vec<Vector> = part
+            .vertices
+            .iter()
+            .flat_map(|p| [Vector::new(p[0], p[1], 0.0), Vector::new(p[0], p[1], h)])
+            .collect();
+        let collider = ColliderBuilder::convex_hull(&pts)
+            .expect("a convex polygon with area makes a prism")
+            .density(0.0)
+            .friction(settings.part_friction)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0);
+        let body = RigidBodyBuilder::dynamic()
+            .translation(Vector::new(pose.x, pose.y, 0.0))
+            .rotation(Vector::new(0.0, 0.0, pose.yaw))
+            .can_sleep(false)
+            .additional_mass_properties(mass_properties(part, settings));
+        let (part_handle, _) = world.insert(body, collider);
+
+        // The fingers: kinematic boxes, body frame x along d, y along the normal, the contact
+        // face at local y = +thickness / 2.
+        let t = settings.finger_thickness_m;
+        let (z0, z1) = (settings.finger_band[0] * h, settings.finger_band[1] * h);
+        let finger_z = 0.5 * (z0 + z1);
+        let mut handles = Vec::new();
+        for f in fingers {
+            let n = f.normal();
+            let centre = [
+                f.face_point[0] - 0.5 * t * n[0],
+                f.face_point[1] - 0.5 * t * n[1],
+            ];
+            let yaw = f.dir[1].atan2(f.dir[0]);
+            let body = RigidBodyBuilder::kinematic_velocity_based()
+                .translation(Vector::new(centre[0], centre[1], finger_z))
+                .rotation(Vector::new(0.0, 0.0, yaw));
+            let collider = ColliderBuilder::cuboid(f.half_length, 0.5 * t, 0.5 * (z1 - z0))
+                .friction(finger_mu)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution(0.0);
+            let (hnd, _) = world.insert(body, collider);
+            handles.push((hnd, *f));
+        }
+        Scene {
+            world,
+            part: part_handle,
+            fingers: handles,
+            half_thickness: 0.5 * t,
+            started: false,
+        }
+    }
+
+    /// Set the fingers moving at their velocities (idempotent).
+    pub fn start_fingers(&mut self) {
+        if self.started {
+            return;
+        }
+        self.started = true;
+        for (h, f) in &self.fingers {
+            self.world.bodies[*h].set_linvel(Vector::new(f.velocity[0], f.velocity[1], 0.0), true);
+        }
+    }
+
+    /// Advance one time step.
+    pub fn step(&mut self) {
+        self.world.step();
+    }
+
+    /// The part's state.
+    pub fn part_state(&self) -> PartState {
+        let b = &self.world.bodies[self.part];
+        let q = *b.rotation();
+        let x = q * Vector::X;
+        let z = q * Vector::Z;
+        let t = b.translation();
+        PartState {
+            pose: Pose2 {
+                x: t.x,
+                y: t.y,
+                yaw: x.y.atan2(x.x),
+            },
+            tilt: z.z.clamp(-1.0, 1.0).acos(),
+            z: t.z,
+            yaw_rate: b.angvel().z,
+        }
+    }
+
+    /// Where finger `i`'s contact face has its middle now (table frame, metres).
+    pub fn finger_face_point(&self, i: usize) -> [f64; 2] {
+        let (h, f) = &self.fingers[i];
+        let t = self.world.bodies[*h].translation();
+        let n = f.normal();
+        [
+            t.x + self.half_thickness * n[0],
+            t.y + self.half_thickness * n[1],
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn second_moments_of_a_unit_square_about_its_centre() {
+        let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let (a, ix, iy) = second_moments(&sq, [0.5, 0.5]);
+        assert!((a - 1.0).abs() < 1e-15);
+        assert!((ix - 1.0 / 12.0).abs() < 1e-15 && (iy - 1.0 / 12.0).abs() < 1e-15);
+        // Parallel axes: about a corner.
+        let (_, ix, _) = second_moments(&sq, [0.0, 0.0]);
+        assert!((ix - 1.0 / 3.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_centre_of_mass_is_above_the_cof_not_the_centroid() {
+        let part = SimPart {
+            vertices: vec![[0.0, 0.0], [0.10, 0.0], [0.03, 0.06]],
+            cof: [0.06, 0.015],
+        };
+        let s = Settings::default();
+        let pose = Pose2 {
+            x: 0.2,
+            y: -0.1,
+            yaw: 0.5,
+        };
+        let mut scene = Scene::new(&part, pose, &[], 0.25, 0.3, &s);
+        // rapier applies the mass properties in the first step.
+        scene.step();
+        let b = &scene.world.bodies[scene.part];
+        let com = b.mass_properties().local_mprops.local_com;
+        assert!(
+            (com - Vector::new(0.06, 0.015, 0.01)).length() < 1e-12,
+            "{com:?}"
+        );
+        assert!((b.mass() - s.mass_kg).abs() < 1e-12);
+        let st = scene.part_state();
+        assert!((st.pose.yaw - 0.5).abs() < 1e-6 && (st.pose.x - 0.2).abs() < 1e-6);
+    }
+}
