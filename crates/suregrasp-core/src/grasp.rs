@@ -52,6 +52,16 @@ impl Analysis {
             squeeze: seek_avoidance(part),
         }
     }
+
+    /// Analyse `part` for every friction angle in `[alpha_lo, alpha_hi]` (degrees): robust push
+    /// flow and robust squeeze basins, so every combined diagram built from it holds for the
+    /// whole interval.
+    pub fn robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Analysis {
+        Analysis {
+            push: crate::push::push_stability_robust(part, alpha_lo, alpha_hi),
+            squeeze: crate::squeeze::seek_avoidance_robust(part, alpha_lo, alpha_hi),
+        }
+    }
 }
 
 fn grasp_label(s: &Seek) -> Label {
@@ -72,7 +82,12 @@ fn seek_lines(sa: &SeekAvoidance) -> Vec<Boundary> {
 /// The seek/avoidance diagram (Figure 42): basins as horizontal bands labelled with their
 /// grasp, avoidance regions labelled [`Label::Wedged`].
 pub fn seek_avoidance_diagram(part: &Part) -> Diagram {
-    let sa = seek_avoidance(part);
+    seek_avoidance_diagram_with(part, &Analysis::new(part))
+}
+
+/// [`seek_avoidance_diagram`] from a precomputed analysis.
+pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
+    let sa = &a.squeeze;
     let band = |lo: f64, hi: f64| {
         Region::new(vec![crate::region::Trapezoid {
             d0: 0.0,
@@ -95,7 +110,7 @@ pub fn seek_avoidance_diagram(part: &Part) -> Diagram {
             }
         })
         .collect();
-    let mut extra = seek_lines(&sa);
+    let mut extra = seek_lines(sa);
     for a in &sa.avoidances {
         regions.push(LabelledRegion {
             label: Label::Wedged {

@@ -38,6 +38,7 @@ pub mod push;
 pub mod region;
 pub mod report;
 pub mod squeeze;
+pub mod uncertainty;
 
 /// Parts shared by the unit tests.
 #[cfg(test)]

@@ -515,6 +515,194 @@ fn solve3(rows: [([f64; 3], f64); 3]) -> Option<[f64; 3]> {
     ])
 }
 
+impl Region {
+    /// The moves whose whole uncertainty rectangle `[delta - ud, delta + ud] x [phi - up, phi +
+    /// up]` lies inside the region (Section VI's shrinking, done exactly): a Minkowski erosion.
+    ///
+    /// The region is split into runs of delta-contiguous trapezoids with one phi interval per
+    /// delta (every region the diagrams build is one or a few such runs). For a run with
+    /// bottom `lo(t)` and top `hi(t)`, the eroded run is
+    /// `max_{|t - delta| <= ud} lo(t) + up <= phi <= min_{|t - delta| <= ud} hi(t) - up`:
+    /// sliding-window extrema of piecewise-linear functions, computed exactly by cutting at
+    /// every `breakpoint +- ud` and at the crossings of the candidate lines. Runs are eroded
+    /// separately, so a rectangle that would fit only by straddling two runs is not counted:
+    /// the result is never larger than the exact erosion, and equal to it when the region is
+    /// one run.
+    pub fn erode(&self, ud: f64, up: f64) -> Region {
+        if self.periodic {
+            // Whole vertical strips: only delta shrinks.
+            let strips: Vec<(f64, f64)> = self
+                .traps
+                .iter()
+                .map(|t| (t.d0 + ud, t.d1 - ud))
+                .filter(|(a, b)| b - a > ANGLE_TOL_DEG)
+                .collect();
+            return Region::periodic_strips(&strips);
+        }
+        let mut out = Vec::new();
+        for run in self.runs() {
+            erode_run(&run, ud, up, &mut out);
+        }
+        Region::new(coalesce(out))
+    }
+
+    /// Maximal delta-contiguous chains of trapezoids whose phi intervals overlap across each
+    /// cut (one interval per delta).
+    fn runs(&self) -> Vec<Vec<Trapezoid>> {
+        let mut runs: Vec<Vec<Trapezoid>> = Vec::new();
+        let mut open: Vec<usize> = Vec::new();
+        for t in &self.traps {
+            let next = open.iter().position(|&r| {
+                let last = runs[r].last().expect("runs are non-empty");
+                (last.d1 - t.d0).abs() <= ANGLE_TOL_DEG && last.lo1.max(t.lo0) < last.hi1.min(t.hi0)
+            });
+            match next {
+                Some(k) => {
+                    let r = open[k];
+                    runs[r].push(*t);
+                }
+                None => {
+                    runs.push(vec![*t]);
+                    open.push(runs.len() - 1);
+                }
+            }
+            open.retain(|&r| runs[r].last().expect("non-empty").d1 >= t.d0 - ANGLE_TOL_DEG);
+        }
+        runs
+    }
+}
+
+/// A linear function of delta, `a + b * delta`.
+#[derive(Copy, Clone, Debug)]
+struct Lin {
+    a: f64,
+    b: f64,
+}
+
+impl Lin {
+    fn at(&self, x: f64) -> f64 {
+        self.a + self.b * x
+    }
+    fn through(x0: f64, y0: f64, x1: f64, y1: f64) -> Lin {
+        let b = if x1 == x0 { 0.0 } else { (y1 - y0) / (x1 - x0) };
+        Lin { a: y0 - b * x0, b }
+    }
+    fn constant(y: f64) -> Lin {
+        Lin { a: y, b: 0.0 }
+    }
+}
+
+/// Erode one run (contiguous trapezoids, one interval per delta) into `out`.
+fn erode_run(run: &[Trapezoid], ud: f64, up: f64, out: &mut Vec<Trapezoid>) {
+    let (d_lo, d_hi) = (run[0].d0, run[run.len() - 1].d1);
+    let (x_lo, x_hi) = (d_lo + ud, d_hi - ud);
+    if x_hi - x_lo <= ANGLE_TOL_DEG {
+        return;
+    }
+    // Bottom and top of the run as line pieces on [d0, d1].
+    let lo: Vec<(f64, f64, Lin)> = run
+        .iter()
+        .map(|t| (t.d0, t.d1, Lin::through(t.d0, t.lo0, t.d1, t.lo1)))
+        .collect();
+    let hi: Vec<(f64, f64, Lin)> = run
+        .iter()
+        .map(|t| (t.d0, t.d1, Lin::through(t.d0, t.hi0, t.d1, t.hi1)))
+        .collect();
+    // Within an elementary x-interval the window's ends stay in fixed pieces, so each piece
+    // contributes a fixed line: the window extreme of a linear piece is at one of its ends or at
+    // a window end.
+    let mut xs: Vec<f64> = vec![x_lo, x_hi];
+    for t in run {
+        for d in [t.d0, t.d1] {
+            for x in [d - ud, d + ud] {
+                if x > x_lo && x < x_hi {
+                    xs.push(x);
+                }
+            }
+        }
+    }
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|p, q| (*p - *q).abs() <= ANGLE_TOL_DEG);
+    // Candidate lines for max (bottom) / min (top) of a piece over the window at x in (x0, x1).
+    let cands = |pieces: &[(f64, f64, Lin)], xm: f64| -> Vec<Lin> {
+        let (w0, w1) = (xm - ud, xm + ud);
+        let mut v = Vec::new();
+        for &(p0, p1, f) in pieces {
+            if p1 <= w0 || p0 >= w1 {
+                continue;
+            }
+            // The window's part of this piece: [max(p0, w0), min(p1, w1)]; each end is either
+            // a fixed piece end (constant) or a window end (moves with x: x - ud or x + ud).
+            let left = if p0 >= w0 {
+                Lin::constant(f.at(p0))
+            } else {
+                Lin {
+                    a: f.a - f.b * ud,
+                    b: f.b,
+                }
+            };
+            let right = if p1 <= w1 {
+                Lin::constant(f.at(p1))
+            } else {
+                Lin {
+                    a: f.a + f.b * ud,
+                    b: f.b,
+                }
+            };
+            // A linear piece's extremes over an interval are at its ends.
+            v.push(left);
+            v.push(right);
+        }
+        v
+    };
+    for w in xs.windows(2) {
+        let (x0, x1) = (w[0], w[1]);
+        if x1 - x0 <= ANGLE_TOL_DEG {
+            continue;
+        }
+        let xm = 0.5 * (x0 + x1);
+        let bottoms = cands(&lo, xm);
+        let tops = cands(&hi, xm);
+        // Cut where any two candidate lines cross, so max/min are linear on each sub-interval.
+        let mut cuts = vec![x0, x1];
+        let all: Vec<Lin> = bottoms.iter().chain(tops.iter()).copied().collect();
+        for i in 0..all.len() {
+            for j in i + 1..all.len() {
+                let db = all[i].b - all[j].b;
+                if db != 0.0 {
+                    let x = (all[j].a - all[i].a) / db;
+                    if x > x0 && x < x1 {
+                        cuts.push(x);
+                    }
+                }
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        let bottom = |x: f64| bottoms.iter().map(|l| l.at(x)).fold(f64::MIN, f64::max) + up;
+        let top = |x: f64| tops.iter().map(|l| l.at(x)).fold(f64::MAX, f64::min) - up;
+        for c in cuts.windows(2) {
+            let (u0, u1) = (c[0], c[1]);
+            if u1 - u0 <= ANGLE_TOL_DEG {
+                continue;
+            }
+            let (lo0, lo1, hi0, hi1) = (bottom(u0), bottom(u1), top(u0), top(u1));
+            if hi0 >= lo0 - ANGLE_TOL_DEG
+                && hi1 >= lo1 - ANGLE_TOL_DEG
+                && (hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG)
+            {
+                out.push(Trapezoid {
+                    d0: u0,
+                    d1: u1,
+                    lo0,
+                    lo1,
+                    hi0: hi0.max(lo0),
+                    hi1: hi1.max(lo1),
+                });
+            }
+        }
+    }
+}
+
 type Strip = (f64, f64, Vec<Trapezoid>, Vec<Trapezoid>);
 
 /// Cut two trapezoid sets at all their delta breakpoints; for each elementary strip, the
@@ -783,6 +971,58 @@ mod tests {
         let r = Region::new(vec![mk(0.0, 10.0), mk(10.0, 20.0)]);
         let (_, m) = r.best_move().unwrap();
         assert!((m - 10.0).abs() < 1e-6, "{m}");
+    }
+
+    #[test]
+    fn erosion_of_a_parallelogram_is_exact() {
+        // Between phi = delta and phi = delta + 40 over delta in [0, 100].
+        let r = Region::new(vec![Trapezoid {
+            d0: 0.0,
+            d1: 100.0,
+            lo0: 0.0,
+            lo1: 100.0,
+            hi0: 40.0,
+            hi1: 140.0,
+        }]);
+        let e = r.erode(5.0, 3.0);
+        // Window max of the bottom is at delta + 5, window min of the top at delta - 5:
+        // delta + 5 + 3 <= phi <= delta - 5 + 40 - 3, over [5, 95]: height 24.
+        assert!((e.area() - 90.0 * 24.0).abs() < 1e-6, "{}", e.area());
+        assert!(e.contains(50.0, 70.0));
+        assert!(!e.contains(50.0, 57.5));
+        assert!(!e.contains(4.0, 20.0));
+        // Every point of the erosion has margin at least the rectangle (max-norm >= 3 when
+        // ud >= up).
+        for (d, p) in [(10.0, 25.0), (50.0, 60.0), (90.0, 100.0)] {
+            if e.contains(d, p) {
+                assert!(r.margin(d, p) >= 3.0 - 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn erosion_by_zero_is_identity_and_monotone() {
+        let r = Region::new(vec![
+            Trapezoid {
+                d0: 0.0,
+                d1: 50.0,
+                lo0: 0.0,
+                lo1: 0.0,
+                hi0: 30.0,
+                hi1: 80.0,
+            },
+            Trapezoid {
+                d0: 50.0,
+                d1: 180.0,
+                lo0: 0.0,
+                lo1: 20.0,
+                hi0: 80.0,
+                hi1: 80.0,
+            },
+        ]);
+        assert!((r.erode(0.0, 0.0).area() - r.area()).abs() < 1e-6);
+        let (a1, a2) = (r.erode(2.0, 2.0).area(), r.erode(4.0, 3.0).area());
+        assert!(a1 < r.area() && a2 < a1);
     }
 
     #[test]

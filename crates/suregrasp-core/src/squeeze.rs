@@ -152,13 +152,33 @@ enum Flow {
 
 #[derive(Copy, Clone, Debug)]
 enum Item {
-    Point { phi: f64, seek: Option<usize> },
-    Span { lo: f64, hi: f64, flow: Flow },
+    Point {
+        phi: f64,
+        seek: Option<usize>,
+    },
+    /// An edge pair that wedges for some friction values in the interval but not all: the
+    /// part may stop there, so it bounds basins (Section VI).
+    Trap {
+        phi: f64,
+    },
+    Span {
+        lo: f64,
+        hi: f64,
+        flow: Flow,
+    },
 }
 
 /// Compute seek lines, avoidance regions and basins of `part` at its friction coefficient.
 pub fn seek_avoidance(part: &Part) -> SeekAvoidance {
-    let alpha = part.alpha();
+    seek_avoidance_robust(part, part.alpha(), part.alpha())
+}
+
+/// Seek lines, avoidance regions and basins valid for every friction angle in
+/// `[alpha_lo, alpha_hi]` (degrees): a seek line must wedge for all of them
+/// (`lambda, rho < 90 + alpha_lo`), avoidance regions take their widest extent (`alpha_hi`), and
+/// an edge pair that wedges for some values only is a trap that bounds basins.
+pub fn seek_avoidance_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> SeekAvoidance {
+    let alpha = alpha_hi;
     let pairs = contact_pairs(part);
     let e1 = [
         part.vertex(1)[0] - part.vertex(0)[0],
@@ -170,7 +190,12 @@ pub fn seek_avoidance(part: &Part) -> SeekAvoidance {
     for p in &pairs {
         if p.is_point() {
             let (lambda, rho) = wedging_angles(part, p, p.phi_min);
-            let wedges = lambda < 90.0 + alpha && rho < 90.0 + alpha;
+            let wedges = lambda < 90.0 + alpha_lo && rho < 90.0 + alpha_lo;
+            let may_wedge = lambda < 90.0 + alpha_hi && rho < 90.0 + alpha_hi;
+            if may_wedge && !wedges {
+                items.push(Item::Trap { phi: p.phi_min });
+                continue;
+            }
             let seek = wedges.then(|| {
                 seeks.push(Seek {
                     pair: *p,
@@ -263,7 +288,7 @@ fn basins(items: &[Item], seeks: &[Seek]) -> Vec<Basin> {
                     break;
                 }
                 Item::Point { phi: p, seek: None } => hi = p + wrap,
-                Item::Point { phi: p, .. } => {
+                Item::Point { phi: p, .. } | Item::Trap { phi: p } => {
                     hi = p + wrap;
                     break;
                 }
@@ -287,7 +312,7 @@ fn basins(items: &[Item], seeks: &[Seek]) -> Vec<Basin> {
                     break;
                 }
                 Item::Point { phi: p, seek: None } => lo = p + wrap,
-                Item::Point { phi: p, .. } => {
+                Item::Point { phi: p, .. } | Item::Trap { phi: p } => {
                     lo = p + wrap;
                     break;
                 }

@@ -1,0 +1,241 @@
+//! Guaranteed moves under bounded uncertainty (Section VI, Figures 3, 59-65).
+//!
+//! A move is guaranteed for a label iff its outcome is that label for every friction
+//! coefficient in `[mu_min, mu_max]` and for every start in the uncertainty rectangle around
+//! it: `delta +- U_delta` (motion direction) and `phi +- (U_phi + U_ori)` (gripper orientation
+//! plus part orientation, which both shift phi). Computed exactly in two steps:
+//!
+//! 1. **Friction interval, by robust flows** (not by shrinking): the push flow is taken as
+//!    surely down below `t_min` and surely up above `t_max` of each band
+//!    ([`crate::push::push_stability_robust`]), so an edge whose stability depends on the
+//!    friction (the paper's indeterminate stability, Figure 63) bounds no region of its own and
+//!    is not crossed; squeeze seek lines must wedge for the lowest friction, avoidance regions
+//!    take the highest friction's extent, and an edge pair that wedges for some friction only is
+//!    a trap that bounds basins ([`crate::squeeze::seek_avoidance_robust`]).
+//! 2. **Orientation and direction, by erosion**: each label's region is eroded by the rectangle
+//!    ([`crate::region::Region::erode`]): a move survives iff the whole rectangle around it lies
+//!    in the region of the same label. A move whose delta interval leaves `(0, 180)` is not
+//!    guaranteed (the regions end there).
+//!
+//! **Where this differs from the paper's procedure.** Brost shrinks each region of the nominal
+//! diagram by the friction uncertainty as a band around the boundaries that move with `mu`,
+//! then by the rectangle. Step 1 instead recomputes the flow that holds for every `mu`, which is
+//! exact where the paper's shrinking is approximate: a trajectory that crosses an edge line
+//! stable for only some friction values (the part may stop there) is cut at that line here,
+//! and a squeeze pair that wedges for part of the interval is treated as a possible trap. The
+//! erosion of step 2 is the paper's, done exactly on the regions' trapezoids.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::{part::Part, uncertainty::{Uncertainty, guaranteed}, diagram::DiagramKind};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
+//! // The paper's Figure 3 setting.
+//! let u = Uncertainty { mu_min: 0.15, mu_max: 0.35, phi: 5.0, ori: 50.0, delta: 5.0 };
+//! u.validate().unwrap();
+//! let d = guaranteed(&tri, DiagramKind::SqueezeGrasp, &u);
+//! assert!(!d.regions.is_empty()); // guaranteed squeeze moves remain
+//! ```
+
+use crate::diagram::{Diagram, DiagramKind, LabelledRegion};
+use crate::grasp::{
+    offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram_with,
+    squeeze_grasp_with, Analysis,
+};
+use crate::numeric::friction_angle;
+use crate::part::Part;
+use serde::Serialize;
+
+/// The uncertainty a plan must tolerate. Angles are +- bounds in degrees.
+#[derive(Copy, Clone, Debug, PartialEq, Serialize)]
+pub struct Uncertainty {
+    /// Lowest finger-part friction coefficient.
+    pub mu_min: f64,
+    /// Highest.
+    pub mu_max: f64,
+    /// Gripper (plane) orientation error, +- degrees.
+    pub phi: f64,
+    /// Part orientation error, +- degrees.
+    pub ori: f64,
+    /// Motion direction error, +- degrees.
+    pub delta: f64,
+}
+
+/// Why an uncertainty specification was rejected; `field` names the part-file field.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct UncertaintyError {
+    /// `mu`, `uncertainty.phi`, `uncertainty.ori` or `uncertainty.delta`.
+    pub field: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl Uncertainty {
+    /// No uncertainty but the given friction.
+    pub fn exact(mu: f64) -> Uncertainty {
+        Uncertainty {
+            mu_min: mu,
+            mu_max: mu,
+            phi: 0.0,
+            ori: 0.0,
+            delta: 0.0,
+        }
+    }
+
+    /// The total phi half-width of the uncertainty rectangle.
+    pub fn phi_total(&self) -> f64 {
+        self.phi + self.ori
+    }
+
+    /// Reject bounds that are negative, not finite, out of order, or so large the question is
+    /// meaningless (`U_phi + U_ori >= 180`: every orientation; `U_delta >= 90`: every direction).
+    pub fn validate(&self) -> Result<(), UncertaintyError> {
+        let err = |field, message: String| Err(UncertaintyError { field, message });
+        for (field, v) in [("mu", self.mu_min), ("mu", self.mu_max)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return err(
+                    field,
+                    format!("the friction coefficient must be a finite number >= 0, got {v}"),
+                );
+            }
+        }
+        if self.mu_min > self.mu_max {
+            return err(
+                "mu",
+                format!(
+                    "the friction interval has min {} > max {}",
+                    self.mu_min, self.mu_max
+                ),
+            );
+        }
+        for (field, v) in [
+            ("uncertainty.phi", self.phi),
+            ("uncertainty.ori", self.ori),
+            ("uncertainty.delta", self.delta),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return err(
+                    field,
+                    format!(
+                        "an uncertainty bound must be a finite number of degrees >= 0, got {v}"
+                    ),
+                );
+            }
+        }
+        if self.phi_total() >= 180.0 {
+            return err(
+                "uncertainty.phi",
+                format!(
+                    "phi + ori = {} degrees covers every orientation (it must be below 180)",
+                    self.phi_total()
+                ),
+            );
+        }
+        if self.delta >= 90.0 {
+            return err(
+                "uncertainty.delta",
+                format!(
+                    "delta = {} degrees covers every direction (it must be below 90)",
+                    self.delta
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    /// Friction angles `[alpha_lo, alpha_hi]`, degrees.
+    pub fn alphas(&self) -> (f64, f64) {
+        (friction_angle(self.mu_min), friction_angle(self.mu_max))
+    }
+}
+
+/// The robust analysis (friction interval) of `part` under `u`.
+pub fn analysis(part: &Part, u: &Uncertainty) -> Analysis {
+    let (lo, hi) = u.alphas();
+    Analysis::robust(part, lo, hi)
+}
+
+/// The diagram of `kind` holding only the moves guaranteed under `u`.
+pub fn guaranteed(part: &Part, kind: DiagramKind, u: &Uncertainty) -> Diagram {
+    guaranteed_with(part, kind, u, &analysis(part, u))
+}
+
+/// [`guaranteed`] from a precomputed robust analysis.
+pub fn guaranteed_with(part: &Part, kind: DiagramKind, u: &Uncertainty, a: &Analysis) -> Diagram {
+    let d = match kind {
+        DiagramKind::PushStability => a.push.clone(),
+        DiagramKind::SeekAvoidance => seek_avoidance_diagram_with(part, a),
+        DiagramKind::OffsetGrasp => offset_grasp_with(part, a),
+        DiagramKind::OffsetGraspPlane2 => offset_grasp_plane2_with(part, a),
+        DiagramKind::SqueezeGrasp => squeeze_grasp_with(part, a),
+        DiagramKind::PushGrasp => push_grasp_with(part, a),
+    };
+    erode(d, u)
+}
+
+/// Erode every region of `d` by the uncertainty rectangle of `u`.
+pub fn erode(d: Diagram, u: &Uncertainty) -> Diagram {
+    if u.delta == 0.0 && u.phi_total() == 0.0 {
+        return d;
+    }
+    let regions: Vec<LabelledRegion> = d
+        .regions
+        .into_iter()
+        .map(|r| LabelledRegion {
+            region: r.region.erode(u.delta, u.phi_total()),
+            ..r
+        })
+        .filter(|r| !r.region.is_empty())
+        .collect();
+    Diagram::from_regions(d.kind, d.alpha, regions, Vec::new())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::triangle;
+
+    #[test]
+    fn rejects_meaningless_bounds_naming_the_field() {
+        let ok = Uncertainty::exact(0.3);
+        assert!(ok.validate().is_ok());
+        let e = Uncertainty {
+            ori: 100.0,
+            phi: 80.0,
+            ..ok
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e.field, "uncertainty.phi");
+        let e = Uncertainty {
+            mu_min: 0.5,
+            mu_max: 0.2,
+            ..ok
+        }
+        .validate()
+        .unwrap_err();
+        assert_eq!(e.field, "mu");
+        let e = Uncertainty { delta: -1.0, ..ok }.validate().unwrap_err();
+        assert_eq!(e.field, "uncertainty.delta");
+    }
+
+    #[test]
+    fn zero_uncertainty_equals_the_nominal_diagrams() {
+        let p = triangle();
+        let u = Uncertainty::exact(p.mu());
+        for kind in [
+            DiagramKind::PushStability,
+            DiagramKind::SqueezeGrasp,
+            DiagramKind::PushGrasp,
+        ] {
+            let g = guaranteed(&p, kind, &u);
+            let n = match kind {
+                DiagramKind::PushStability => crate::push::push_stability(&p),
+                DiagramKind::SqueezeGrasp => crate::grasp::squeeze_grasp(&p),
+                _ => crate::grasp::push_grasp(&p),
+            };
+            assert_eq!(g, n, "{kind:?}");
+        }
+    }
+}

@@ -1,0 +1,629 @@
+//! The squeezing analysis against the two-plane simulator (`suregrasp_oracle::squeeze`), on
+//! random convex parts and the shipped examples.
+//!
+//! For each random part (3-10 vertices: points on a randomly stretched, rotated, scaled and
+//! translated ellipse, or the hull of random points; COF strictly inside and not near the
+//! boundary; mu in [0, 1], sometimes exactly 0) we build the seek/avoidance, offset-grasp (both
+//! planes), squeeze-grasp and push-grasp diagrams, and run moves inside their regions (at least
+//! [`MARGIN_DEG`] from the region's outline) through the oracle with the executions each
+//! diagram promises to cover:
+//!
+//! * offset-grasp: plane #1 touches first and pushes for a delay (none, random amounts of
+//!   turning up to the push's whole rotation, until settled), then plane #2 arrives;
+//! * offset-grasp-plane2: the same with plane #2 first;
+//! * squeeze-grasp: both of those;
+//! * push-grasp: plane #1 pushes until the part settles, then squeezes;
+//! * seek/avoidance: both planes touch at once.
+//!
+//! Every execution must end in the region's grasp (same features, same final phi), or for an
+//! avoidance region in the V-V wedge. Moves outside every squeeze-grasp region are run through
+//! both planes and several delays: some execution must differ. The plane #2 diagram must be
+//! the plane #1 diagram turned by 180 degrees and reflected about `delta = 90`. Named cases:
+//! the shipped pentagon, octagon and triangle.
+
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use suregrasp_core::contact_pairs::Feature as CoreFeature;
+use suregrasp_core::diagram::{Diagram, DiagramKind, Label, Location};
+use suregrasp_core::grasp::{
+    offset_grasp, offset_grasp_plane2, push_grasp, seek_avoidance_diagram, squeeze_grasp,
+};
+use suregrasp_core::part::Part;
+use suregrasp_oracle::squeeze::{
+    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
+};
+use suregrasp_oracle::{push_for, Pushed};
+
+/// Moves closer than this (max-norm, degrees) to their region's outline are not compared.
+const MARGIN_DEG: f64 = 0.5;
+/// Random delays per plane and move (besides none and until settled).
+const RANDOM_DELAYS: usize = 2;
+
+fn angle_diff(a: f64, b: f64) -> f64 {
+    (a - b + 180.0).rem_euclid(360.0) - 180.0
+}
+
+fn feature(f: CoreFeature) -> Feature {
+    match f {
+        CoreFeature::Vertex(i) => Feature::Vertex(i),
+        CoreFeature::Edge(k) => Feature::Edge(k),
+    }
+}
+
+/// Points on an ellipse (strictly convex, counter-clockwise), angular gaps from `gaps`.
+fn ellipse(gaps: &[f64], ratio: f64, turn_deg: f64, log_scale: f64, at: [f64; 2]) -> Vec<[f64; 2]> {
+    let total: f64 = gaps.iter().sum();
+    let (s, c) = turn_deg.to_radians().sin_cos();
+    let scale = 10f64.powf(log_scale);
+    let mut t = 0.0_f64;
+    gaps.iter()
+        .map(|g| {
+            let (x, y) = (t.cos(), ratio * t.sin());
+            t += g / total * std::f64::consts::TAU;
+            [
+                at[0] + scale * (c * x - s * y),
+                at[1] + scale * (s * x + c * y),
+            ]
+        })
+        .collect()
+}
+
+/// A random part as in `push_oracle.rs` (3-10 hull vertices, COF at least 1% of the longest
+/// edge inside every edge, mu in [0, 1], one part in five frictionless), or `None` when the
+/// draw is degenerate.
+fn random_part(rng: &mut StdRng, frictionless: bool) -> Option<Part> {
+    let outline: Vec<[f64; 2]> = if rng.random_bool(0.75) {
+        let n = rng.random_range(3..=10usize);
+        let gaps: Vec<f64> = (0..n).map(|_| rng.random_range(0.2..1.0)).collect();
+        ellipse(
+            &gaps,
+            rng.random_range(0.15..1.0),
+            rng.random_range(0.0..360.0),
+            rng.random_range(-2.0..2.0),
+            [rng.random_range(-50.0..50.0), rng.random_range(-50.0..50.0)],
+        )
+    } else {
+        let m = rng.random_range(3..=12usize);
+        (0..m)
+            .map(|_| [3.0 * rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)])
+            .collect()
+    };
+    let weights: Vec<f64> = (0..outline.len())
+        .map(|_| rng.random_range(0.01..1.0))
+        .collect();
+    let shrink = rng.random_range(0.0..0.9);
+    let mu = if frictionless {
+        0.0
+    } else {
+        rng.random_range(0.0..1.0)
+    };
+    let (hull, _) = Part::new("hull", &outline, None, mu).ok()?;
+    let v = hull.vertices();
+    let n = v.len();
+    if !(3..=10).contains(&n) {
+        return None;
+    }
+    let centroid = [
+        v.iter().map(|p| p[0]).sum::<f64>() / n as f64,
+        v.iter().map(|p| p[1]).sum::<f64>() / n as f64,
+    ];
+    let w = &weights[..n];
+    let wsum: f64 = w.iter().sum();
+    let target = [
+        v.iter().zip(w).map(|(p, w)| p[0] * w).sum::<f64>() / wsum,
+        v.iter().zip(w).map(|(p, w)| p[1] * w).sum::<f64>() / wsum,
+    ];
+    let cof = [
+        centroid[0] + shrink * (target[0] - centroid[0]),
+        centroid[1] + shrink * (target[1] - centroid[1]),
+    ];
+    for k in 0..n {
+        let (a, b) = (v[k], v[(k + 1) % n]);
+        let e = [b[0] - a[0], b[1] - a[1]];
+        let dist = (e[0] * (cof[1] - a[1]) - e[1] * (cof[0] - a[0])) / e[0].hypot(e[1]);
+        if dist < 0.01 * hull.scale() {
+            return None;
+        }
+    }
+    Part::new("random", &outline, Some(cof), mu)
+        .ok()
+        .map(|(p, _)| p)
+}
+
+/// The random parts of a sweep: `count` parts from `seed`, every fifth frictionless.
+fn parts(seed: u64, count: usize) -> Vec<(Part, u64)> {
+    let count = std::env::var("SQUEEZE_ORACLE_PARTS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(count);
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(count);
+    while out.len() < count {
+        let frictionless = out.len() % 5 == 0;
+        if let Some(p) = random_part(&mut rng, frictionless) {
+            out.push((p, rng.random()));
+        }
+    }
+    out
+}
+
+/// A random move inside region `r` (a random point of a trapezoid chosen by area).
+fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, f64)> {
+    let traps = d.regions[r].region.trapezoids();
+    let total: f64 = traps.iter().map(|t| t.area()).sum();
+    if total.is_nan() || total <= 0.0 {
+        return None;
+    }
+    let mut pick = rng.random::<f64>() * total;
+    let t = traps
+        .iter()
+        .find(|t| {
+            pick -= t.area();
+            pick <= 0.0
+        })
+        .unwrap_or(&traps[traps.len() - 1]);
+    let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
+    let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
+    Some((delta, phi.rem_euclid(360.0)))
+}
+
+/// The push of plane `first` alone, until it settles (or rolls).
+fn push_alone(part: &Part, delta: f64, phi: f64, first: Plane) -> Pushed {
+    let (p, d) = match first {
+        Plane::One => (phi, delta),
+        Plane::Two => ((phi + 180.0).rem_euclid(360.0), 180.0 - delta),
+    };
+    push_for(part.vertices(), part.cof(), part.mu(), p, d, f64::INFINITY)
+}
+
+/// Delays to try: none, `k` random amounts of turning within the push's own rotation (a full
+/// turn when it rolls), and until settled.
+fn delays(part: &Part, delta: f64, phi: f64, first: Plane, k: usize, rng: &mut StdRng) -> Vec<Delay> {
+    let whole = match push_alone(part, delta, phi, first) {
+        Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
+        _ => 360.0,
+    };
+    let mut out = vec![Delay::Rotation(0.0)];
+    if whole > 0.0 {
+        out.extend((0..k).map(|_| Delay::Rotation(rng.random::<f64>() * whole)));
+    }
+    out.push(Delay::UntilSettled);
+    out
+}
+
+fn describe(part: &Part) -> String {
+    format!(
+        "part: vertices {:?}, cof {:?}, mu {}",
+        part.vertices(),
+        part.cof(),
+        part.mu()
+    )
+}
+
+/// `true` when the oracle's outcome is the region's label (and, for a grasp, its final phi).
+fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
+    match (label, got) {
+        (
+            Label::Grasp { plane1, plane2 },
+            SqueezeResult::Grasp {
+                plane1: g1,
+                plane2: g2,
+                final_phi: gphi,
+            },
+        ) => {
+            feature(plane1) == g1
+                && feature(plane2) == g2
+                && angle_diff(gphi, final_phi).abs() < 1e-6
+        }
+        (
+            Label::Wedged {
+                plane1: CoreFeature::Vertex(i),
+                plane2: CoreFeature::Vertex(j),
+            },
+            SqueezeResult::Wedged {
+                plane1, plane2, ..
+            },
+        ) => (i, j) == (plane1, plane2),
+        _ => false,
+    }
+}
+
+/// What each diagram promises: the executions of a move that must all end in its label.
+fn executions(
+    kind: DiagramKind,
+    part: &Part,
+    delta: f64,
+    phi: f64,
+    rng: &mut StdRng,
+) -> Vec<(Plane, Option<Delay>)> {
+    let firsts: &[Plane] = match kind {
+        DiagramKind::OffsetGrasp => &[Plane::One],
+        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
+        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
+        DiagramKind::PushGrasp => return vec![(Plane::One, Some(Delay::UntilSettled))],
+        // Both planes at once: no push.
+        _ => return vec![(Plane::One, None)],
+    };
+    firsts
+        .iter()
+        .flat_map(|&f| {
+            delays(part, delta, phi, f, RANDOM_DELAYS, rng)
+                .into_iter()
+                .map(move |d| (f, Some(d)))
+        })
+        .collect()
+}
+
+fn run(part: &Part, delta: f64, phi: f64, first: Plane, delay: Option<Delay>) -> SqueezeResult {
+    match delay {
+        None => squeeze_from(part.vertices(), part.mu(), phi),
+        Some(d) => simulate_squeeze(
+            part.vertices(),
+            part.cof(),
+            part.mu(),
+            phi,
+            delta,
+            first,
+            d,
+        ),
+    }
+}
+
+#[derive(Default, Debug, Clone, Copy)]
+struct Stats {
+    parts: usize,
+    regions: usize,
+    regions_covered: usize,
+    moves: usize,
+    executions: usize,
+    wedged: usize,
+}
+
+impl std::ops::AddAssign for Stats {
+    fn add_assign(&mut self, o: Stats) {
+        self.parts += o.parts;
+        self.regions += o.regions;
+        self.regions_covered += o.regions_covered;
+        self.moves += o.moves;
+        self.executions += o.executions;
+        self.wedged += o.wedged;
+    }
+}
+
+/// Up to `per_region` moves in every region of `d` (from 8 tries each), every execution the
+/// diagram covers compared with the oracle.
+fn check_regions(part: &Part, d: &Diagram, per_region: usize, seed: u64) -> Result<Stats, String> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut st = Stats {
+        parts: 1,
+        regions: d.regions.len(),
+        ..Stats::default()
+    };
+    for (r, region) in d.regions.iter().enumerate() {
+        let mut hits = 0;
+        for _ in 0..8 {
+            if hits == per_region {
+                break;
+            }
+            let Some((delta, phi)) = point_in_region(d, r, &mut rng) else {
+                continue;
+            };
+            if d.locate(delta, phi) != Location::Inside(r) || d.margin(delta, phi) <= MARGIN_DEG
+            {
+                continue;
+            }
+            hits += 1;
+            st.moves += 1;
+            for (first, delay) in executions(d.kind, part, delta, phi, &mut rng) {
+                let got = run(part, delta, phi, first, delay);
+                st.executions += 1;
+                if !agrees(region.label, region.final_phi, got) {
+                    return Err(format!(
+                        "{} diagram says {:?} (final phi {}, margin {:.3}) at delta {delta}, \
+                         phi {phi}; oracle with {first:?} first, delay {delay:?} says {got:?}\n{}",
+                        d.kind.name(),
+                        region.label,
+                        region.final_phi,
+                        d.margin(delta, phi),
+                        describe(part)
+                    ));
+                }
+                if matches!(got, SqueezeResult::Wedged { .. }) {
+                    st.wedged += 1;
+                }
+            }
+        }
+        if hits > 0 {
+            st.regions_covered += 1;
+        }
+    }
+    Ok(st)
+}
+
+/// Run `build` over the sweep's parts and check its regions.
+fn sweep(seed: u64, count: usize, per_region: usize, build: fn(&Part) -> Diagram) -> Stats {
+    let mut total = Stats::default();
+    for (part, s) in parts(seed, count) {
+        let d = build(&part);
+        total += check_regions(&part, &d, per_region, s).unwrap_or_else(|e| panic!("{e}"));
+    }
+    eprintln!("{total:?}");
+    total
+}
+
+/// Parts per sweep (the sweeps share them: the same seed).
+const PARTS: usize = 40;
+const SEED: u64 = 1985;
+
+#[test]
+fn offset_grasp_regions_grasp_with_plane1_first_after_any_delay() {
+    let st = sweep(SEED, PARTS, 2, offset_grasp);
+    assert!(st.moves > 60, "{st:?}");
+    assert!(st.regions_covered as f64 >= 0.8 * st.regions as f64, "{st:?}");
+}
+
+#[test]
+fn offset_grasp_plane2_regions_grasp_with_plane2_first_after_any_delay() {
+    let st = sweep(SEED, PARTS, 2, offset_grasp_plane2);
+    assert!(st.moves > 60, "{st:?}");
+    assert!(st.regions_covered as f64 >= 0.8 * st.regions as f64, "{st:?}");
+}
+
+#[test]
+fn squeeze_grasp_regions_grasp_whichever_plane_is_first() {
+    let st = sweep(SEED, PARTS, 2, squeeze_grasp);
+    assert!(st.moves > 20, "{st:?}");
+}
+
+#[test]
+fn push_grasp_regions_grasp_after_pushing_until_settled() {
+    let st = sweep(SEED, PARTS, 3, push_grasp);
+    assert!(st.moves > 150, "{st:?}");
+    assert!(st.regions_covered as f64 >= 0.9 * st.regions as f64, "{st:?}");
+}
+
+#[test]
+fn seek_avoidance_regions_grasp_or_wedge_with_both_planes_at_once() {
+    let st = sweep(SEED, PARTS, 3, seek_avoidance_diagram);
+    assert!(st.moves > 150, "{st:?}");
+    assert!(st.wedged > 20, "{st:?}");
+}
+
+/// The distance (max-norm, degrees) from a move to the nearest region outline of `d`.
+fn clearance(d: &Diagram, delta: f64, phi: f64) -> f64 {
+    d.regions
+        .iter()
+        .map(|r| r.region.margin(delta, phi))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Outside every squeeze-grasp region no grasp is guaranteed: across both first planes and
+/// several delays, the outcomes must not all be one and the same grasp.
+#[test]
+fn moves_outside_the_squeeze_grasp_diagram_are_not_guaranteed() {
+    let mut rng = StdRng::seed_from_u64(SEED ^ 0x0075);
+    let (mut moves, mut executions, mut split) = (0, 0, 0);
+    let mut failures = Vec::new();
+    for (part, _) in parts(SEED, PARTS) {
+        let d = squeeze_grasp(&part);
+        let mut tried = 0;
+        for _ in 0..40 {
+            if tried == 4 {
+                break;
+            }
+            let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
+            if d.locate(delta, phi) != Location::Boundary || clearance(&d, delta, phi) <= MARGIN_DEG
+            {
+                continue;
+            }
+            tried += 1;
+            moves += 1;
+            let mut outcomes = Vec::new();
+            for first in [Plane::One, Plane::Two] {
+                for delay in delays(&part, delta, phi, first, 4, &mut rng) {
+                    outcomes.push(run(&part, delta, phi, first, Some(delay)));
+                }
+            }
+            executions += outcomes.len();
+            let same_grasp = outcomes.iter().all(|o| match (o, outcomes[0]) {
+                (
+                    SqueezeResult::Grasp {
+                        plane1,
+                        plane2,
+                        final_phi,
+                    },
+                    SqueezeResult::Grasp {
+                        plane1: p1,
+                        plane2: p2,
+                        final_phi: f,
+                    },
+                ) => {
+                    (*plane1, *plane2) == (p1, p2) && angle_diff(*final_phi, f).abs() < 1e-6
+                }
+                _ => false,
+            });
+            if same_grasp {
+                failures.push(format!(
+                    "delta {delta}, phi {phi}: always {:?}\n{}",
+                    outcomes[0],
+                    describe(&part)
+                ));
+            } else {
+                split += 1;
+            }
+        }
+    }
+    eprintln!("outside moves {moves}, executions {executions}, not guaranteed {split}");
+    assert!(moves > 100, "{moves}");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn swap(label: Label) -> Label {
+    match label {
+        Label::Grasp { plane1, plane2 } => Label::Grasp {
+            plane1: plane2,
+            plane2: plane1,
+        },
+        other => other,
+    }
+}
+
+/// The plane #2 diagram is the plane #1 diagram turned by 180 degrees in phi and reflected
+/// about delta = 90, with the grasps' features swapped.
+#[test]
+fn plane2_diagram_is_the_plane1_diagram_turned_and_reflected() {
+    let mut rng = StdRng::seed_from_u64(SEED ^ 0x0180);
+    let mut compared = 0;
+    for (part, _) in parts(SEED, PARTS) {
+        let (o1, o2) = (offset_grasp(&part), offset_grasp_plane2(&part));
+        let at = |d: &Diagram, delta: f64, phi: f64| match d.locate(delta, phi) {
+            Location::Inside(i) => Some((d.regions[i].label, d.regions[i].final_phi)),
+            _ => None,
+        };
+        for _ in 0..300 {
+            let (delta, phi) = (rng.random_range(0.1..179.9), rng.random_range(0.0..360.0));
+            let (m1, m2) = (
+                o1.margin(180.0 - delta, phi + 180.0),
+                o2.margin(delta, phi),
+            );
+            if m1.max(m2) <= 1e-6 || (m1 > 0.0 && m1 <= 1e-6) || (m2 > 0.0 && m2 <= 1e-6) {
+                continue;
+            }
+            let one = at(&o1, 180.0 - delta, phi + 180.0).map(|(l, f)| (swap(l), f + 180.0));
+            let two = at(&o2, delta, phi);
+            let same = match (one, two) {
+                (None, None) => true,
+                (Some((l1, f1)), Some((l2, f2))) => l1 == l2 && angle_diff(f1, f2).abs() < 1e-9,
+                _ => false,
+            };
+            assert!(
+                same,
+                "plane #2 diagram at ({delta}, {phi}) is {two:?}; the plane #1 diagram at \
+                 ({}, {}) turned gives {one:?}\n{}",
+                180.0 - delta,
+                phi + 180.0,
+                describe(&part)
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared > 5000, "{compared}");
+}
+
+/// A shipped example part, `parts/NAME.json`.
+fn shipped(name: &str) -> Part {
+    let path = format!("{}/../../parts/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let point = |p: &serde_json::Value| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()];
+    let vertices: Vec<[f64; 2]> = v["vertices"].as_array().unwrap().iter().map(point).collect();
+    Part::new(name, &vertices, Some(point(&v["cof"])), v["mu"].as_f64().unwrap())
+        .unwrap()
+        .0
+}
+
+#[test]
+fn shipped_examples_are_the_named_cases() {
+    let p = shipped("pentagon");
+    assert_eq!(p.len(), 5);
+    assert_eq!((p.cof(), p.mu()), ([5.5, 4.0], 0.3));
+    let o = shipped("octagon");
+    assert_eq!((o.len(), o.mu()), (8, 1.0));
+    for v in o.vertices() {
+        let a = v[1].atan2(v[0]).to_degrees();
+        assert!((v[0].hypot(v[1]) - 10.0).abs() < 1e-9);
+        assert!(((a - 22.5).rem_euclid(45.0) + 1e-9).rem_euclid(45.0) < 2e-9, "{a}");
+    }
+    let t = shipped("triangle");
+    assert_eq!((t.cof(), t.mu()), ([2.6, 1.0], 0.25));
+}
+
+/// The shipped pentagon is a roly-pointy part: no squeeze-grasp at all, yet grasps by offset
+/// and by push. Its offset-grasp moves work with plane #1 first and really fail for some
+/// delay when plane #2 touches first.
+#[test]
+fn pentagon_has_offset_and_push_grasps_but_no_squeeze_grasp() {
+    let p = shipped("pentagon");
+    assert!(squeeze_grasp(&p).regions.is_empty());
+    let o1 = offset_grasp(&p);
+    assert!(!o1.regions.is_empty());
+    assert!(!push_grasp(&p).regions.is_empty());
+    check_regions(&p, &o1, 4, 7).unwrap_or_else(|e| panic!("{e}"));
+    check_regions(&p, &push_grasp(&p), 4, 8).unwrap_or_else(|e| panic!("{e}"));
+    let mut rng = StdRng::seed_from_u64(9);
+    let mut moves = 0;
+    for (r, region) in o1.regions.iter().enumerate() {
+        for _ in 0..6 {
+            let Some((delta, phi)) = point_in_region(&o1, r, &mut rng) else {
+                continue;
+            };
+            if o1.margin(delta, phi) <= MARGIN_DEG {
+                continue;
+            }
+            let fails = delays(&p, delta, phi, Plane::Two, 6, &mut rng)
+                .into_iter()
+                .any(|d| !agrees(region.label, region.final_phi, run(&p, delta, phi, Plane::Two, Some(d))));
+            assert!(
+                fails,
+                "offset move ({delta}, {phi}) grasps {:?} with plane #2 first too",
+                region.label
+            );
+            moves += 1;
+        }
+    }
+    assert!(moves >= 6, "{moves}");
+}
+
+/// The shipped octagon (mu = 1, alpha = 45): every V-V squeeze wedges, so only a push that
+/// settles flat before plane #2 arrives grasps.
+#[test]
+fn octagon_grasps_only_by_pushing_until_settled() {
+    let p = shipped("octagon");
+    assert!(offset_grasp(&p).regions.is_empty());
+    assert!(offset_grasp_plane2(&p).regions.is_empty());
+    assert!(squeeze_grasp(&p).regions.is_empty());
+    let pg = push_grasp(&p);
+    assert!(!pg.regions.is_empty());
+    let st = check_regions(&p, &pg, 6, 10).unwrap_or_else(|e| panic!("{e}"));
+    assert!(st.moves >= pg.regions.len(), "{st:?}");
+    // In those regions, the other plane arriving early (no push) wedges on two vertices.
+    let mut rng = StdRng::seed_from_u64(11);
+    for r in 0..pg.regions.len() {
+        for _ in 0..4 {
+            let Some((delta, phi)) = point_in_region(&pg, r, &mut rng) else {
+                continue;
+            };
+            let off_flat = (0..8).all(|k| angle_diff(phi, p.xi(k)).abs() > MARGIN_DEG);
+            if pg.margin(delta, phi) <= MARGIN_DEG || !off_flat {
+                continue;
+            }
+            let got = run(&p, delta, phi, Plane::One, Some(Delay::Rotation(0.0)));
+            assert!(
+                matches!(got, SqueezeResult::Wedged { .. }),
+                "({delta}, {phi}): {got:?}"
+            );
+        }
+    }
+}
+
+/// The paper's triangle: squeeze-grasps e1 against V3 both ways round.
+#[test]
+fn triangle_squeeze_grasps_e1_against_v3_both_ways() {
+    let t = shipped("triangle");
+    let d = squeeze_grasp(&t);
+    let labels: Vec<Label> = d.regions.iter().map(|r| r.label).collect();
+    for (a, b) in [
+        (CoreFeature::Edge(0), CoreFeature::Vertex(2)),
+        (CoreFeature::Vertex(2), CoreFeature::Edge(0)),
+    ] {
+        assert!(
+            labels.contains(&Label::Grasp {
+                plane1: a,
+                plane2: b
+            }),
+            "{labels:?}"
+        );
+    }
+    let st = check_regions(&t, &d, 8, 12).unwrap_or_else(|e| panic!("{e}"));
+    assert!(st.moves >= 16, "{st:?}");
+}

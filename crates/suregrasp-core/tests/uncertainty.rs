@@ -1,0 +1,159 @@
+//! Guaranteed regions under uncertainty against brute force: for a move in a guaranteed region,
+//! simulate (with the definition-level oracle) every start on a grid over its uncertainty
+//! rectangle, for friction values across the interval including both ends; all must reach the
+//! region's label. Plus: zero uncertainty is the nominal diagram, more uncertainty never adds
+//! guaranteed moves, and the paper's Figure 3 setting leaves guaranteed squeeze moves.
+use proptest::prelude::*;
+use proptest::test_runner::{Config, FileFailurePersistence};
+use rand::{Rng, SeedableRng};
+use suregrasp_core::diagram::{DiagramKind, Label, Location};
+use suregrasp_core::part::Part;
+use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
+use suregrasp_oracle::{simulate_push, PushResult};
+
+fn part_strategy() -> impl Strategy<Value = Part> {
+    prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..10).prop_filter_map(
+        "degenerate",
+        |pts| {
+            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
+            let (p, _) = Part::new("random", &pts, None, 0.3).ok()?;
+            (p.area() > 0.1).then_some(p)
+        },
+    )
+}
+
+fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
+    (
+        0.0f64..0.8,
+        0.0f64..0.4,
+        0.0f64..8.0,
+        0.0f64..20.0,
+        0.0f64..8.0,
+    )
+        .prop_map(|(mu_min, w, phi, ori, delta)| Uncertainty {
+            mu_min,
+            mu_max: mu_min + w,
+            phi,
+            ori,
+            delta,
+        })
+}
+
+fn oracle(part: &Part, mu: f64, phi: f64, delta: f64) -> Option<Label> {
+    match simulate_push(part.vertices(), part.cof(), mu, phi, delta) {
+        PushResult::Settled { edge, .. } => Some(Label::Edge { edge }),
+        PushResult::Rolls { .. } => Some(Label::Rolls),
+        PushResult::Ambiguous => None,
+    }
+}
+
+proptest! {
+    #![proptest_config(Config {
+        cases: 24,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    })]
+
+    #[test]
+    fn guaranteed_pushes_hold_over_the_whole_rectangle_and_friction_interval(
+        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+    ) {
+        let d = guaranteed(&part, DiagramKind::PushStability, &u);
+        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+        let mus = [u.mu_min, u.mu_max, 0.5 * (u.mu_min + u.mu_max)];
+        let mut checked = 0;
+        for _ in 0..200 {
+            if checked >= 6 {
+                break;
+            }
+            let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
+            let Location::Inside(i) = d.locate(delta, phi) else { continue };
+            if d.regions[i].region.margin(delta, phi) < 0.5 {
+                continue;
+            }
+            let want = d.regions[i].label;
+            // A 5 x 5 grid over the rectangle, corners included.
+            for a in 0..5 {
+                for b in 0..5 {
+                    let dd = delta + u.delta * (a as f64 / 2.0 - 1.0);
+                    let pp = phi + u.phi_total() * (b as f64 / 2.0 - 1.0);
+                    for &mu in &mus {
+                        prop_assert_eq!(oracle(&part, mu, pp, dd), Some(want),
+                            "move ({}, {}) start ({}, {}) mu {} under {:?}", delta, phi, dd, pp, mu, u);
+                    }
+                }
+            }
+            checked += 1;
+        }
+    }
+
+    #[test]
+    fn more_uncertainty_never_adds_guaranteed_moves(
+        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+    ) {
+        let more = Uncertainty {
+            mu_max: u.mu_max + 0.1,
+            phi: u.phi + 2.0,
+            delta: u.delta + 1.0,
+            ..u
+        };
+        let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+        for kind in [DiagramKind::PushStability, DiagramKind::SqueezeGrasp, DiagramKind::PushGrasp] {
+            let (small, big) = (guaranteed(&part, kind, &u), guaranteed(&part, kind, &more));
+            for _ in 0..150 {
+                let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
+                if let Location::Inside(j) = big.locate(delta, phi) {
+                    match small.locate(delta, phi) {
+                        Location::Inside(i) => prop_assert_eq!(small.regions[i].label, big.regions[j].label),
+                        loc => prop_assert!(false, "{:?}: ({}, {}) guaranteed under more uncertainty only ({:?})", kind, delta, phi, loc),
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn triangle() -> Part {
+    Part::new(
+        "triangle",
+        &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+        Some([2.6, 1.0]),
+        0.25,
+    )
+    .unwrap()
+    .0
+}
+
+/// Regression named after the paper's Figure 3: orientation +-50, manipulator +-5, mu in
+/// (0.15, 0.35) leaves guaranteed squeeze moves for the triangle, both grasps of e1 with V3.
+#[test]
+fn figure_3_setting_leaves_guaranteed_squeeze_moves() {
+    let u = Uncertainty {
+        mu_min: 0.15,
+        mu_max: 0.35,
+        phi: 5.0,
+        ori: 50.0,
+        delta: 5.0,
+    };
+    let d = guaranteed(&triangle(), DiagramKind::SqueezeGrasp, &u);
+    assert_eq!(
+        d.regions.len(),
+        2,
+        "{:?}",
+        d.regions.iter().map(|r| r.label).collect::<Vec<_>>()
+    );
+    for r in &d.regions {
+        let (c, m) = r.region.best_move().unwrap();
+        assert!(m > 1.0, "{:?}: best move {c:?} margin {m}", r.label);
+    }
+}
+
+#[test]
+fn zero_uncertainty_is_the_nominal_push_diagram() {
+    let t = triangle();
+    let u = Uncertainty::exact(0.25);
+    assert_eq!(
+        guaranteed(&t, DiagramKind::PushStability, &u),
+        suregrasp_core::push::push_stability(&t)
+    );
+}
