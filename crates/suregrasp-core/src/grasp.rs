@@ -36,12 +36,19 @@ use crate::push::push_stability;
 use crate::region::Region;
 use crate::squeeze::{seek_avoidance, Seek, SeekAvoidance};
 
+// Untouchable edges (Section VII) are honoured through `Analysis::forbidden`: the push regions
+// are cut in `Analysis::avoiding`, the squeeze stretches here.
+
 /// Everything the combined diagrams are built from, computed once.
 pub struct Analysis {
     /// The push-stability diagram (plane #1).
     pub push: Diagram,
     /// Seek lines, avoidance regions, basins.
     pub squeeze: SeekAvoidance,
+    /// Plane #1 orientations (degrees in `[0, 360)`) at which a finger would lie flat on an
+    /// untouchable edge (Section VII: "untouchable object faces"): `xi_k` (plane #1 on `e_k`)
+    /// and `xi_k - 180` (plane #2 on it). No move may pass through them.
+    pub forbidden: Vec<f64>,
 }
 
 impl Analysis {
@@ -50,7 +57,49 @@ impl Analysis {
         Analysis {
             push: push_stability(part),
             squeeze: seek_avoidance(part),
+            forbidden: Vec::new(),
         }
+    }
+
+    /// The same analysis with edges `avoid` (0-based) untouchable: no move may lie a finger
+    /// flat on them while pushing, while squeezing, or in the final grasp. (A finger touching
+    /// only an end vertex of such an edge is allowed.) Push regions are cut where the push
+    /// would pass such an edge-flat orientation; combined regions also where the squeeze would.
+    pub fn avoiding(mut self, part: &Part, avoid: &[usize]) -> Analysis {
+        if avoid.is_empty() {
+            return self;
+        }
+        self.forbidden = avoid
+            .iter()
+            .flat_map(|&k| [norm360(part.xi(k)), norm360(part.xi(k) - 180.0)])
+            .collect();
+        let mut regions = Vec::new();
+        for r in self.push.regions {
+            let Label::Edge { edge } = r.label else {
+                continue; // a part that rolls forever passes every orientation
+            };
+            let xi = part.xi(edge);
+            let Some((lo, hi)) = free_interval(&self.forbidden, xi) else {
+                continue;
+            };
+            let region = r.region.clip_phi(lo, hi);
+            if !region.is_empty() {
+                regions.push(LabelledRegion { region, ..r });
+            }
+        }
+        self.push = Diagram::from_regions(self.push.kind, self.push.alpha, regions, Vec::new());
+        self
+    }
+
+    /// `true` when the closed stretch of orientations between `a` and `b` (the shorter way,
+    /// unwrapped as given) holds a forbidden orientation.
+    fn crosses_forbidden(&self, a: f64, b: f64) -> bool {
+        let (lo, hi) = (a.min(b), a.max(b));
+        self.forbidden.iter().any(|&f| {
+            let g = lo + norm360(f - lo);
+            g <= hi + crate::numeric::ANGLE_TOL_DEG
+                || (g - 360.0 - lo).abs() <= crate::numeric::ANGLE_TOL_DEG
+        })
     }
 
     /// Analyse `part` for every friction angle in `[alpha_lo, alpha_hi]` (degrees): robust push
@@ -60,8 +109,24 @@ impl Analysis {
         Analysis {
             push: crate::push::push_stability_robust(part, alpha_lo, alpha_hi),
             squeeze: crate::squeeze::seek_avoidance_robust(part, alpha_lo, alpha_hi),
+            forbidden: Vec::new(),
         }
     }
+}
+
+/// The open interval around `phi` (unwrapped, same branch) free of forbidden orientations, or
+/// `None` if `phi` itself is forbidden; `(phi - 360, phi + 360)` when nothing is forbidden.
+fn free_interval(forbidden: &[f64], phi: f64) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (phi - 360.0, phi + 360.0);
+    for &f in forbidden {
+        let d = norm360(f - phi);
+        if d <= crate::numeric::ANGLE_TOL_DEG || 360.0 - d <= crate::numeric::ANGLE_TOL_DEG {
+            return None;
+        }
+        hi = hi.min(phi + d);
+        lo = lo.max(phi + d - 360.0);
+    }
+    Some((lo, hi))
 }
 
 fn grasp_label(s: &Seek) -> Label {
@@ -101,13 +166,17 @@ pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
     let mut regions: Vec<LabelledRegion> = sa
         .basins
         .iter()
-        .map(|b| {
+        .filter_map(|b| {
             let s = &sa.seeks[b.seek];
-            LabelledRegion {
+            // Squeezing runs from the start to the seek line: keep the starts from which that
+            // stretch passes no avoided edge.
+            let seek_phi = b.lo + norm360(s.phi - b.lo);
+            let (flo, fhi) = free_interval(&a.forbidden, seek_phi)?;
+            Some(LabelledRegion {
                 label: grasp_label(s),
                 final_phi: norm360(s.phi),
-                region: band(b.lo, b.hi),
-            }
+                region: band(b.lo.max(flo), b.hi.min(fhi)),
+            })
         })
         .collect();
     let mut extra = seek_lines(sa);
@@ -169,6 +238,10 @@ fn offset_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
         let Some(b) = sa.basin_of(xi) else { continue };
         let basin = &sa.basins[b];
         let (lo, hi) = basin.around(xi);
+        let seek_phi = lo + norm360(sa.seeks[basin.seek].phi - lo);
+        if a.crosses_forbidden(xi, seek_phi) {
+            continue; // squeezing from the settled push would lie a finger on an avoided edge
+        }
         let clipped = r.region.clip_phi(lo, hi).shifted(basin.lo - lo);
         out.push((basin.seek, clipped));
     }
@@ -297,6 +370,10 @@ pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
         let Some(b) = sa.basin_of(xi) else { continue };
         let basin = &sa.basins[b];
         let (lo, _) = basin.around(xi);
+        let seek_phi = lo + norm360(sa.seeks[basin.seek].phi - lo);
+        if a.crosses_forbidden(xi, seek_phi) {
+            continue;
+        }
         // Keep the region in its own branch relative to the basin's canonical one.
         pieces.push((basin.seek, r.region.shifted(basin.lo - lo)));
     }
