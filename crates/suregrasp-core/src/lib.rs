@@ -10,7 +10,13 @@
 //! | [`part`] | the part, renumbered to the paper's convention | Section II, Figure 6 |
 //! | [`region`] | exact regions as vertical-sided trapezoids | — |
 //! | [`diagram`] | labelled regions, boundaries, point location, margins | Figures 18, 23 |
-//! | [`push`] | one-plane pushing: bands, rotation boundaries, push-stability diagram | Section III, Figures 10-24 |
+//! | [`push`] | one-plane pushing: bands, rotation boundaries, push-stability diagram (also under a friction interval) | Section III, Figures 10-24, 63 |
+//! | [`contact_pairs`] | features the two squeezing planes touch at once | Section IV, Figures 30-33 |
+//! | [`squeeze`] | wedging, seek lines, avoidance regions, squeeze basins | Section IV, Figures 34-43 |
+//! | [`grasp`] | offset-grasp, squeeze-grasp, push-grasp diagrams; untouchable edges | Sections IV-V, VII; Figures 44-46, 58 |
+//! | [`uncertainty`] | guaranteed regions under friction, orientation and direction error | Section VI, Figures 3, 59-65 |
+//! | [`decision`] | grasp firmness and balance, ranking | Section VII |
+//! | [`plan`] | every diagram and the best move of each grasp | Section VII |
 //! | [`report`] | the documented JSON shapes | — |
 //!
 //! Conventions (the paper's): angles in degrees; `phi` is measured clockwise from `e1` to the
@@ -29,6 +35,7 @@
 //! ```
 
 pub mod contact_pairs;
+pub mod decision;
 pub mod diagram;
 pub mod grasp;
 pub mod numeric;

@@ -1,0 +1,116 @@
+//! Making the final decision (Section VII): how good a reachable grasp is, beyond the margin of
+//! the move that reaches it.
+//!
+//! * **Firmness**: how far the grasp's wedging angles are from the wedging limit `90 + alpha`
+//!   (Figure 34): `firmness = 90 + alpha_lo - max(lambda, rho)` degrees. A grasp with more slack
+//!   stays wedged under larger disturbing forces and friction errors; at 0 it is about to slip.
+//! * **Balance**: where the COF falls relative to the grasped edge: the COF's projection onto
+//!   the edge at parameter `t` (0 at `V_k`, 1 at `V_{k+1}`) gives `balance = 1 - |2t - 1|`: 1
+//!   over the edge's middle, 0 over an end, negative beyond it. A well-balanced grasp resists
+//!   the part's weight turning it out of the fingers when lifted.
+//!
+//! Candidates are ranked by margin first (rounded to [`MARGIN_STEP_DEG`], so that moves of
+//! practically equal tolerance are not separated by noise), then firmness, then balance.
+//!
+//! # Examples
+//!
+//! ```
+//! use suregrasp_core::{part::Part, squeeze::seek_avoidance, decision::quality};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
+//! let sa = seek_avoidance(&tri);
+//! let q = quality(&tri, &sa.seeks[0], tri.alpha());
+//! // e1 against V3: the foot of V3 is well inside e1 (lambda 39.8, rho 19.7 degrees).
+//! assert!((q.firmness_deg - (90.0 + tri.alpha() - 39.805571092265)).abs() < 1e-6);
+//! assert!(q.balance > 0.0 && q.balance < 1.0);
+//! ```
+
+use crate::contact_pairs::Feature;
+use crate::part::Part;
+use crate::squeeze::Seek;
+use serde::Serialize;
+use std::cmp::Ordering;
+
+/// Margins closer than this (degrees) rank as equal, leaving the order to firmness.
+pub const MARGIN_STEP_DEG: f64 = 0.5;
+
+/// The quality of one grasp.
+#[derive(Copy, Clone, Debug, PartialEq, Serialize)]
+pub struct Quality {
+    /// Slack of the wedge, degrees (`90 + alpha_lo - max(lambda, rho)`).
+    pub firmness_deg: f64,
+    /// COF placement over the grasped edge: 1 centred, 0 over an end, negative beyond.
+    pub balance: f64,
+}
+
+/// The quality of the grasp at seek line `seek`, for lowest friction angle `alpha_lo`.
+pub fn quality(part: &Part, seek: &Seek, alpha_lo: f64) -> Quality {
+    let firmness_deg = 90.0 + alpha_lo - seek.lambda.max(seek.rho);
+    let edge = match (seek.pair.plane1, seek.pair.plane2) {
+        (Feature::Edge(k), _) | (_, Feature::Edge(k)) => k,
+        _ => unreachable!("a seek line has an edge"),
+    };
+    let (a, b, c) = (part.vertex(edge), part.vertex(edge + 1), part.cof());
+    let e = [b[0] - a[0], b[1] - a[1]];
+    let t = ((c[0] - a[0]) * e[0] + (c[1] - a[1]) * e[1]) / (e[0] * e[0] + e[1] * e[1]);
+    Quality {
+        firmness_deg,
+        balance: 1.0 - (2.0 * t - 1.0).abs(),
+    }
+}
+
+/// The ranking order of two candidates given as `(margin_deg, quality)`: better first.
+pub fn compare(a: (f64, Quality), b: (f64, Quality)) -> Ordering {
+    let step = |m: f64| (m / MARGIN_STEP_DEG).floor();
+    step(b.0)
+        .total_cmp(&step(a.0))
+        .then(b.1.firmness_deg.total_cmp(&a.1.firmness_deg))
+        .then(b.1.balance.total_cmp(&a.1.balance))
+        .then(b.0.total_cmp(&a.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::triangle;
+    use crate::squeeze::seek_avoidance;
+
+    #[test]
+    fn balance_is_one_over_the_middle_and_zero_over_an_end() {
+        let (sq, _) = Part::new(
+            "sq",
+            &[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]],
+            None,
+            0.3,
+        )
+        .unwrap();
+        let sa = seek_avoidance(&sq);
+        let s = sa
+            .seeks
+            .iter()
+            .find(|s| s.pair.plane1 == Feature::Edge(0))
+            .unwrap();
+        assert!((quality(&sq, s, sq.alpha()).balance - 1.0).abs() < 1e-12);
+        let (off, _) = Part::new(
+            "off",
+            &[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]],
+            Some([1.999, 0.5]),
+            0.3,
+        )
+        .unwrap();
+        assert!(quality(&off, s, off.alpha()).balance < 0.01);
+    }
+
+    #[test]
+    fn ranking_prefers_margin_then_firmness() {
+        let q = |f: f64| Quality {
+            firmness_deg: f,
+            balance: 0.5,
+        };
+        assert_eq!(compare((10.0, q(1.0)), (5.0, q(50.0))), Ordering::Less);
+        // Within one margin step, the firmer grasp ranks first.
+        assert_eq!(compare((10.1, q(1.0)), (10.2, q(50.0))), Ordering::Greater);
+        let t = triangle();
+        let sa = seek_avoidance(&t);
+        assert!(quality(&t, &sa.seeks[0], t.alpha()).firmness_deg > 60.0);
+    }
+}
