@@ -36,6 +36,15 @@ use suregrasp_oracle::{push_for, Pushed};
 
 /// Moves closer than this (max-norm, degrees) to their region's outline are not compared.
 const MARGIN_DEG: f64 = 0.5;
+/// [`MARGIN_DEG`], or `SQUEEZE_ORACLE_MARGIN` for a soak closer to the outlines (the oracle
+/// is exact up to rounding: snapping makes each edge arrival exact).
+fn inside_margin() -> f64 {
+    std::env::var("SQUEEZE_ORACLE_MARGIN")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(MARGIN_DEG)
+}
+
 /// Random delays per plane and move (besides none and until settled).
 const RANDOM_DELAYS: usize = 2;
 
@@ -85,7 +94,12 @@ fn random_part(rng: &mut StdRng, frictionless: bool) -> Option<Part> {
     } else {
         let m = rng.random_range(3..=12usize);
         (0..m)
-            .map(|_| [3.0 * rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)])
+            .map(|_| {
+                [
+                    3.0 * rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                ]
+            })
             .collect()
     };
     let weights: Vec<f64> = (0..outline.len())
@@ -130,13 +144,13 @@ fn random_part(rng: &mut StdRng, frictionless: bool) -> Option<Part> {
         .map(|(p, _)| p)
 }
 
-/// The random parts of a sweep: `count` parts from `seed`, every fifth frictionless.
+/// The random parts of a sweep: `count` parts from `seed`, every fifth frictionless. For a
+/// soak, `SQUEEZE_ORACLE_PARTS=N` sets the count and `SQUEEZE_ORACLE_SEED=S` mixes into the
+/// seed.
 fn parts(seed: u64, count: usize) -> Vec<(Part, u64)> {
-    let count = std::env::var("SQUEEZE_ORACLE_PARTS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(count);
-    let mut rng = StdRng::seed_from_u64(seed);
+    let env = |name: &str| std::env::var(name).ok().and_then(|s| s.parse::<u64>().ok());
+    let count = env("SQUEEZE_ORACLE_PARTS").map_or(count, |n| n as usize);
+    let mut rng = StdRng::seed_from_u64(seed ^ env("SQUEEZE_ORACLE_SEED").unwrap_or(0));
     let mut out = Vec::with_capacity(count);
     while out.len() < count {
         let frictionless = out.len() % 5 == 0;
@@ -178,7 +192,14 @@ fn push_alone(part: &Part, delta: f64, phi: f64, first: Plane) -> Pushed {
 
 /// Delays to try: none, `k` random amounts of turning within the push's own rotation (a full
 /// turn when it rolls), and until settled.
-fn delays(part: &Part, delta: f64, phi: f64, first: Plane, k: usize, rng: &mut StdRng) -> Vec<Delay> {
+fn delays(
+    part: &Part,
+    delta: f64,
+    phi: f64,
+    first: Plane,
+    k: usize,
+    rng: &mut StdRng,
+) -> Vec<Delay> {
     let whole = match push_alone(part, delta, phi, first) {
         Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
         _ => 360.0,
@@ -220,9 +241,7 @@ fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
                 plane1: CoreFeature::Vertex(i),
                 plane2: CoreFeature::Vertex(j),
             },
-            SqueezeResult::Wedged {
-                plane1, plane2, ..
-            },
+            SqueezeResult::Wedged { plane1, plane2, .. },
         ) => (i, j) == (plane1, plane2),
         _ => false,
     }
@@ -257,15 +276,7 @@ fn executions(
 fn run(part: &Part, delta: f64, phi: f64, first: Plane, delay: Option<Delay>) -> SqueezeResult {
     match delay {
         None => squeeze_from(part.vertices(), part.mu(), phi),
-        Some(d) => simulate_squeeze(
-            part.vertices(),
-            part.cof(),
-            part.mu(),
-            phi,
-            delta,
-            first,
-            d,
-        ),
+        Some(d) => simulate_squeeze(part.vertices(), part.cof(), part.mu(), phi, delta, first, d),
     }
 }
 
@@ -294,6 +305,7 @@ impl std::ops::AddAssign for Stats {
 /// diagram covers compared with the oracle.
 fn check_regions(part: &Part, d: &Diagram, per_region: usize, seed: u64) -> Result<Stats, String> {
     let mut rng = StdRng::seed_from_u64(seed);
+    let margin = inside_margin();
     let mut st = Stats {
         parts: 1,
         regions: d.regions.len(),
@@ -308,8 +320,7 @@ fn check_regions(part: &Part, d: &Diagram, per_region: usize, seed: u64) -> Resu
             let Some((delta, phi)) = point_in_region(d, r, &mut rng) else {
                 continue;
             };
-            if d.locate(delta, phi) != Location::Inside(r) || d.margin(delta, phi) <= MARGIN_DEG
-            {
+            if d.locate(delta, phi) != Location::Inside(r) || d.margin(delta, phi) <= margin {
                 continue;
             }
             hits += 1;
@@ -352,21 +363,27 @@ fn sweep(seed: u64, count: usize, per_region: usize, build: fn(&Part) -> Diagram
 }
 
 /// Parts per sweep (the sweeps share them: the same seed).
-const PARTS: usize = 40;
+const PARTS: usize = 80;
 const SEED: u64 = 1985;
 
 #[test]
 fn offset_grasp_regions_grasp_with_plane1_first_after_any_delay() {
     let st = sweep(SEED, PARTS, 2, offset_grasp);
     assert!(st.moves > 60, "{st:?}");
-    assert!(st.regions_covered as f64 >= 0.8 * st.regions as f64, "{st:?}");
+    assert!(
+        st.regions_covered as f64 >= 0.8 * st.regions as f64,
+        "{st:?}"
+    );
 }
 
 #[test]
 fn offset_grasp_plane2_regions_grasp_with_plane2_first_after_any_delay() {
     let st = sweep(SEED, PARTS, 2, offset_grasp_plane2);
     assert!(st.moves > 60, "{st:?}");
-    assert!(st.regions_covered as f64 >= 0.8 * st.regions as f64, "{st:?}");
+    assert!(
+        st.regions_covered as f64 >= 0.8 * st.regions as f64,
+        "{st:?}"
+    );
 }
 
 #[test]
@@ -379,7 +396,10 @@ fn squeeze_grasp_regions_grasp_whichever_plane_is_first() {
 fn push_grasp_regions_grasp_after_pushing_until_settled() {
     let st = sweep(SEED, PARTS, 3, push_grasp);
     assert!(st.moves > 150, "{st:?}");
-    assert!(st.regions_covered as f64 >= 0.9 * st.regions as f64, "{st:?}");
+    assert!(
+        st.regions_covered as f64 >= 0.9 * st.regions as f64,
+        "{st:?}"
+    );
 }
 
 #[test]
@@ -387,6 +407,75 @@ fn seek_avoidance_regions_grasp_or_wedge_with_both_planes_at_once() {
     let st = sweep(SEED, PARTS, 3, seek_avoidance_diagram);
     assert!(st.moves > 150, "{st:?}");
     assert!(st.wedged > 20, "{st:?}");
+}
+
+/// Moves just inside the outlines of every region (1e-5 to 1e-1 degrees in, at least 1e-6 from
+/// the outline), every execution the diagram covers compared with the oracle: where a wrong
+/// clip, shift or basin end would show first.
+fn check_near_outlines(
+    part: &Part,
+    d: &Diagram,
+    per_region: usize,
+    seed: u64,
+) -> Result<usize, String> {
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x5eed);
+    let mut compared = 0;
+    for (r, region) in d.regions.iter().enumerate() {
+        let segs = region.region.outline();
+        if segs.is_empty() {
+            continue;
+        }
+        for _ in 0..per_region {
+            let (a, b) = segs[rng.random_range(0..segs.len())];
+            let s = rng.random::<f64>();
+            let off = 10f64.powf(rng.random_range(-5.0..-1.0));
+            let delta = a[0] + s * (b[0] - a[0]) + off * rng.random_range(-1.0..1.0);
+            let phi =
+                (a[1] + s * (b[1] - a[1]) + off * rng.random_range(-1.0..1.0)).rem_euclid(360.0);
+            if !(delta > 0.0 && delta < 180.0)
+                || d.locate(delta, phi) != Location::Inside(r)
+                || d.margin(delta, phi) < 1e-6
+            {
+                continue;
+            }
+            for (first, delay) in executions(d.kind, part, delta, phi, &mut rng) {
+                let got = run(part, delta, phi, first, delay);
+                if !agrees(region.label, region.final_phi, got) {
+                    return Err(format!(
+                        "{} diagram says {:?} (final phi {}, margin {:.3e}) at delta {delta}, \
+                         phi {phi}; oracle with {first:?} first, delay {delay:?} says {got:?}\n{}",
+                        d.kind.name(),
+                        region.label,
+                        region.final_phi,
+                        d.margin(delta, phi),
+                        describe(part)
+                    ));
+                }
+                compared += 1;
+            }
+        }
+    }
+    Ok(compared)
+}
+
+#[test]
+fn every_diagram_holds_just_inside_its_outlines() {
+    let builds: [fn(&Part) -> Diagram; 5] = [
+        seek_avoidance_diagram,
+        offset_grasp,
+        offset_grasp_plane2,
+        squeeze_grasp,
+        push_grasp,
+    ];
+    let mut compared = 0;
+    for (part, seed) in parts(SEED ^ 0x0b0d, PARTS / 2) {
+        for build in builds {
+            let d = build(&part);
+            compared += check_near_outlines(&part, &d, 3, seed).unwrap_or_else(|e| panic!("{e}"));
+        }
+    }
+    eprintln!("near outlines: {compared} executions");
+    assert!(compared > 1000, "{compared}");
 }
 
 /// The distance (max-norm, degrees) from a move to the nearest region outline of `d`.
@@ -397,17 +486,73 @@ fn clearance(d: &Diagram, delta: f64, phi: f64) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Outside every squeeze-grasp region no grasp is guaranteed: across both first planes and
-/// several delays, the outcomes must not all be one and the same grasp.
-#[test]
-fn moves_outside_the_squeeze_grasp_diagram_are_not_guaranteed() {
-    let mut rng = StdRng::seed_from_u64(SEED ^ 0x0075);
-    let (mut moves, mut executions, mut split) = (0, 0, 0);
+/// The executions that could spoil a move outside a combined diagram: the diagram's own
+/// executions with more random delays, and for push-grasp, when the push rolls forever, plane
+/// #2 arriving after random amounts of rolling.
+fn spoilers(
+    kind: DiagramKind,
+    part: &Part,
+    delta: f64,
+    phi: f64,
+    rng: &mut StdRng,
+) -> Vec<(Plane, Delay)> {
+    let firsts: &[Plane] = match kind {
+        DiagramKind::OffsetGrasp => &[Plane::One],
+        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
+        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
+        DiagramKind::PushGrasp => {
+            if push_alone(part, delta, phi, Plane::One).is_settled() {
+                return vec![(Plane::One, Delay::UntilSettled)];
+            }
+            &[Plane::One]
+        }
+        other => panic!("{other:?} is not a combined diagram"),
+    };
+    firsts
+        .iter()
+        .flat_map(|&f| {
+            delays(part, delta, phi, f, 4, rng)
+                .into_iter()
+                .map(move |d| (f, d))
+        })
+        .collect()
+}
+
+/// `true` when every outcome is the same grasp (same features, same final phi).
+fn one_grasp(outcomes: &[SqueezeResult]) -> bool {
+    outcomes.iter().all(|o| match (*o, outcomes[0]) {
+        (
+            SqueezeResult::Grasp {
+                plane1,
+                plane2,
+                final_phi,
+            },
+            SqueezeResult::Grasp {
+                plane1: p1,
+                plane2: p2,
+                final_phi: f,
+            },
+        ) => (plane1, plane2) == (p1, p2) && angle_diff(final_phi, f).abs() < 1e-6,
+        _ => false,
+    })
+}
+
+/// Moves outside every region of a combined diagram (and more than [`MARGIN_DEG`] from every
+/// outline) are not guaranteed: across the executions the diagram covers, the outcomes are
+/// not all one and the same grasp. Returns (moves, executions).
+fn check_outside(
+    build: fn(&Part) -> Diagram,
+    count: usize,
+    tries: usize,
+    seed: u64,
+) -> (usize, usize) {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let (mut moves, mut executions) = (0, 0);
     let mut failures = Vec::new();
-    for (part, _) in parts(SEED, PARTS) {
-        let d = squeeze_grasp(&part);
+    for (part, _) in parts(SEED, count) {
+        let d = build(&part);
         let mut tried = 0;
-        for _ in 0..40 {
+        for _ in 0..tries {
             if tried == 4 {
                 break;
             }
@@ -418,44 +563,61 @@ fn moves_outside_the_squeeze_grasp_diagram_are_not_guaranteed() {
             }
             tried += 1;
             moves += 1;
-            let mut outcomes = Vec::new();
-            for first in [Plane::One, Plane::Two] {
-                for delay in delays(&part, delta, phi, first, 4, &mut rng) {
-                    outcomes.push(run(&part, delta, phi, first, Some(delay)));
-                }
-            }
+            let outcomes: Vec<SqueezeResult> = spoilers(d.kind, &part, delta, phi, &mut rng)
+                .into_iter()
+                .map(|(first, delay)| run(&part, delta, phi, first, Some(delay)))
+                .collect();
             executions += outcomes.len();
-            let same_grasp = outcomes.iter().all(|o| match (o, outcomes[0]) {
-                (
-                    SqueezeResult::Grasp {
-                        plane1,
-                        plane2,
-                        final_phi,
-                    },
-                    SqueezeResult::Grasp {
-                        plane1: p1,
-                        plane2: p2,
-                        final_phi: f,
-                    },
-                ) => {
-                    (*plane1, *plane2) == (p1, p2) && angle_diff(*final_phi, f).abs() < 1e-6
-                }
-                _ => false,
-            });
-            if same_grasp {
+            if one_grasp(&outcomes) {
                 failures.push(format!(
-                    "delta {delta}, phi {phi}: always {:?}\n{}",
+                    "{}: outside every region at delta {delta}, phi {phi}, yet always {:?}\n{}",
+                    d.kind.name(),
                     outcomes[0],
                     describe(&part)
                 ));
-            } else {
-                split += 1;
             }
         }
     }
-    eprintln!("outside moves {moves}, executions {executions}, not guaranteed {split}");
-    assert!(moves > 100, "{moves}");
+    eprintln!("outside moves {moves}, executions {executions}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+    (moves, executions)
+}
+
+#[test]
+fn moves_outside_the_squeeze_grasp_diagram_are_not_guaranteed() {
+    let (moves, _) = check_outside(squeeze_grasp, PARTS, 40, SEED ^ 0x0075);
+    assert!(moves > 100, "{moves}");
+}
+
+#[test]
+fn moves_outside_the_offset_grasp_diagrams_are_not_guaranteed() {
+    let (moves, _) = check_outside(offset_grasp, PARTS, 40, SEED ^ 0x0076);
+    assert!(moves > 100, "{moves}");
+    let (moves, _) = check_outside(offset_grasp_plane2, PARTS, 40, SEED ^ 0x0077);
+    assert!(moves > 100, "{moves}");
+}
+
+#[test]
+fn moves_outside_the_push_grasp_diagram_are_not_guaranteed() {
+    // Push-grasp covers most moves: what is left is rolling pushes and pushes that settle
+    // where the squeeze wedges.
+    let (moves, _) = check_outside(push_grasp, 5 * PARTS, 400, SEED ^ 0x0078);
+    assert!(moves > 30, "{moves}");
+}
+
+/// The seek/avoidance diagram covers every move but its boundaries: every orientation flows
+/// into a basin or is wedged.
+#[test]
+fn seek_avoidance_diagram_covers_everything() {
+    for (part, _) in parts(SEED, PARTS) {
+        let d = seek_avoidance_diagram(&part);
+        let total: f64 = d.regions.iter().map(|r| r.region.area()).sum();
+        assert!(
+            (total - 180.0 * 360.0).abs() < 1e-6 * 180.0 * 360.0,
+            "areas sum to {total}\n{}",
+            describe(&part)
+        );
+    }
 }
 
 fn swap(label: Label) -> Label {
@@ -482,10 +644,7 @@ fn plane2_diagram_is_the_plane1_diagram_turned_and_reflected() {
         };
         for _ in 0..300 {
             let (delta, phi) = (rng.random_range(0.1..179.9), rng.random_range(0.0..360.0));
-            let (m1, m2) = (
-                o1.margin(180.0 - delta, phi + 180.0),
-                o2.margin(delta, phi),
-            );
+            let (m1, m2) = (o1.margin(180.0 - delta, phi + 180.0), o2.margin(delta, phi));
             if m1.max(m2) <= 1e-6 || (m1 > 0.0 && m1 <= 1e-6) || (m2 > 0.0 && m2 <= 1e-6) {
                 continue;
             }
@@ -516,10 +675,20 @@ fn shipped(name: &str) -> Part {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     let point = |p: &serde_json::Value| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()];
-    let vertices: Vec<[f64; 2]> = v["vertices"].as_array().unwrap().iter().map(point).collect();
-    Part::new(name, &vertices, Some(point(&v["cof"])), v["mu"].as_f64().unwrap())
+    let vertices: Vec<[f64; 2]> = v["vertices"]
+        .as_array()
         .unwrap()
-        .0
+        .iter()
+        .map(point)
+        .collect();
+    Part::new(
+        name,
+        &vertices,
+        Some(point(&v["cof"])),
+        v["mu"].as_f64().unwrap(),
+    )
+    .unwrap()
+    .0
 }
 
 #[test]
@@ -532,7 +701,10 @@ fn shipped_examples_are_the_named_cases() {
     for v in o.vertices() {
         let a = v[1].atan2(v[0]).to_degrees();
         assert!((v[0].hypot(v[1]) - 10.0).abs() < 1e-9);
-        assert!(((a - 22.5).rem_euclid(45.0) + 1e-9).rem_euclid(45.0) < 2e-9, "{a}");
+        assert!(
+            ((a - 22.5).rem_euclid(45.0) + 1e-9).rem_euclid(45.0) < 2e-9,
+            "{a}"
+        );
     }
     let t = shipped("triangle");
     assert_eq!((t.cof(), t.mu()), ([2.6, 1.0], 0.25));
@@ -562,7 +734,13 @@ fn pentagon_has_offset_and_push_grasps_but_no_squeeze_grasp() {
             }
             let fails = delays(&p, delta, phi, Plane::Two, 6, &mut rng)
                 .into_iter()
-                .any(|d| !agrees(region.label, region.final_phi, run(&p, delta, phi, Plane::Two, Some(d))));
+                .any(|d| {
+                    !agrees(
+                        region.label,
+                        region.final_phi,
+                        run(&p, delta, phi, Plane::Two, Some(d)),
+                    )
+                });
             assert!(
                 fails,
                 "offset move ({delta}, {phi}) grasps {:?} with plane #2 first too",

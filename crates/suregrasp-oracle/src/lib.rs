@@ -1,7 +1,10 @@
 //! # suregrasp-oracle
 //!
 //! A slow, definition-level simulator of one convex part pushed by one infinite planar finger,
-//! written only to check `suregrasp-core`'s exact push-stability diagram.
+//! written only to check `suregrasp-core`'s exact push-stability diagram; and, in [`squeeze`],
+//! of the part squeezed between two parallel planes after either has pushed it for a while,
+//! to check the squeezing analysis (seek lines, avoidance regions, basins and the combined
+//! grasp diagrams).
 //!
 //! ## What it does
 //!
@@ -72,6 +75,8 @@
 //! }
 //! ```
 
+pub mod squeeze;
+
 /// Rotation step, degrees.
 pub const STEP_DEG: f64 = 0.05;
 /// Total rotation (degrees) after which the part is declared to roll forever. Every edge is
@@ -127,30 +132,30 @@ impl Sense {
     }
 }
 
-fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+pub(crate) fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
-fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(crate) fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[1] - a[1] * b[0]
 }
 
-fn norm(a: [f64; 2]) -> f64 {
+pub(crate) fn norm(a: [f64; 2]) -> f64 {
     a[0].hypot(a[1])
 }
 
 /// `v` turned counter-clockwise by `deg` degrees.
-fn rot(v: [f64; 2], deg: f64) -> [f64; 2] {
+pub(crate) fn rot(v: [f64; 2], deg: f64) -> [f64; 2] {
     let (s, c) = deg.to_radians().sin_cos();
     [c * v[0] - s * v[1], s * v[0] + c * v[1]]
 }
 
 /// Counter-clockwise angle of `v` from +x, degrees.
-fn heading(v: [f64; 2]) -> f64 {
+pub(crate) fn heading(v: [f64; 2]) -> f64 {
     v[1].atan2(v[0]).to_degrees()
 }
 
-fn norm360(a: f64) -> f64 {
+pub(crate) fn norm360(a: f64) -> f64 {
     let r = a.rem_euclid(360.0);
     if r >= 360.0 {
         0.0
@@ -279,6 +284,109 @@ pub fn simulate_push(
     phi_deg: f64,
     delta_deg: f64,
 ) -> PushResult {
+    match run_push(vertices, cof, mu, phi_deg, delta_deg, f64::INFINITY) {
+        Pushed::Settled {
+            edge,
+            final_phi,
+            rotation_deg,
+            steps,
+        } => PushResult::Settled {
+            edge,
+            final_phi,
+            rotation_deg,
+            steps,
+        },
+        Pushed::Rolls { rotation_deg, .. } => PushResult::Rolls { rotation_deg },
+        Pushed::Ambiguous => PushResult::Ambiguous,
+        Pushed::Turning { .. } => unreachable!("an unlimited push is never cut short"),
+    }
+}
+
+/// Where a push limited to some amount of rotation stopped (see [`push_for`]).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub enum Pushed {
+    /// The part settled on a stable edge before turning by the limit (as
+    /// [`PushResult::Settled`]).
+    Settled {
+        /// 0-based edge index (edge `k` runs from vertex `k` to `k + 1`).
+        edge: usize,
+        /// The plane orientation phi at the end, degrees in `[0, 360)`.
+        final_phi: f64,
+        /// Signed rotation, degrees, counter-clockwise positive.
+        rotation_deg: f64,
+        /// Simulation steps taken.
+        steps: usize,
+    },
+    /// The part was still turning when it had turned by the limit.
+    Turning {
+        /// The plane orientation phi reached, degrees in `[0, 360)`.
+        phi: f64,
+        /// Signed rotation so far (its magnitude is the limit).
+        rotation_deg: f64,
+    },
+    /// The part turned by more than [`ROLL_LIMIT_DEG`] without settling (as
+    /// [`PushResult::Rolls`]), before reaching the limit.
+    Rolls {
+        /// The plane orientation phi where the simulation stopped, degrees in `[0, 360)`.
+        phi: f64,
+        /// Signed rotation when the simulation stopped.
+        rotation_deg: f64,
+    },
+    /// A tie (as [`PushResult::Ambiguous`]).
+    Ambiguous,
+}
+
+impl Pushed {
+    /// The plane orientation phi where the push stopped (`None` on a tie).
+    pub fn phi(&self) -> Option<f64> {
+        match *self {
+            Pushed::Settled { final_phi, .. } => Some(final_phi),
+            Pushed::Turning { phi, .. } | Pushed::Rolls { phi, .. } => Some(phi),
+            Pushed::Ambiguous => None,
+        }
+    }
+    /// `true` when the part settled on a stable edge.
+    pub fn is_settled(&self) -> bool {
+        matches!(self, Pushed::Settled { .. })
+    }
+}
+
+/// Push as [`simulate_push`] does, but stop once the part has turned by `max_rotation_deg` in
+/// total (`f64::INFINITY`: until it settles or rolls). The last step is cut to end exactly at
+/// the limit; a limit of 0 returns the start (settled if the part starts flat on a stable
+/// edge). Used to model a second plane arriving after an unknown amount of pushing.
+///
+/// # Panics
+///
+/// As [`simulate_push`], and if `max_rotation_deg` is negative or NaN.
+///
+/// # Example
+///
+/// ```
+/// use suregrasp_oracle::{push_for, Pushed};
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// // From 10 degrees off edge 0, pushed straight: after 4 degrees of turning, at phi = 6.
+/// let Pushed::Turning { phi, .. } = push_for(&square, [0.5, 0.5], 0.25, 10.0, 90.0, 4.0) else {
+///     panic!()
+/// };
+/// assert!((phi - 6.0).abs() < 1e-9);
+/// assert!(push_for(&square, [0.5, 0.5], 0.25, 10.0, 90.0, 11.0).is_settled());
+/// ```
+pub fn push_for(
+    vertices: &[[f64; 2]],
+    cof: [f64; 2],
+    mu: f64,
+    phi_deg: f64,
+    delta_deg: f64,
+    max_rotation_deg: f64,
+) -> Pushed {
+    assert!(max_rotation_deg >= 0.0, "the rotation limit must be >= 0");
+    run_push(vertices, cof, mu, phi_deg, delta_deg, max_rotation_deg)
+}
+
+/// Panics unless `vertices` is a convex counter-clockwise polygon of at least 3 vertices with
+/// no collinear vertices.
+pub(crate) fn check_polygon(vertices: &[[f64; 2]]) {
     let n = vertices.len();
     assert!(n >= 3, "a polygon needs at least 3 vertices");
     for i in 0..n {
@@ -288,6 +396,22 @@ pub fn simulate_push(
             "vertices must be convex and counter-clockwise (turn at vertex {})",
             (i + 1) % n
         );
+    }
+}
+
+/// The push loop, stopped after `limit` degrees of total rotation.
+fn run_push(
+    vertices: &[[f64; 2]],
+    cof: [f64; 2],
+    mu: f64,
+    phi_deg: f64,
+    delta_deg: f64,
+    limit: f64,
+) -> Pushed {
+    let n = vertices.len();
+    check_polygon(vertices);
+    for i in 0..n {
+        let (a, b) = (vertices[i], vertices[(i + 1) % n]);
         assert!(
             cross(sub(b, a), sub(cof, a)) > 0.0,
             "the COF must be strictly inside"
@@ -325,7 +449,8 @@ pub fn simulate_push(
     loop {
         assert!(steps <= max_steps, "the simulation made no progress");
         if travelled > ROLL_LIMIT_DEG {
-            return PushResult::Rolls {
+            return Pushed::Rolls {
+                phi: phi_of(body.theta),
                 rotation_deg: rotated,
             };
         }
@@ -352,14 +477,14 @@ pub fn simulate_push(
                 let p = body.vertex(low);
                 match mason(&rays, p, c) {
                     Some(s) => (low, s),
-                    None => return PushResult::Ambiguous,
+                    None => return Pushed::Ambiguous,
                 }
             }
             Some(k) => {
                 // End a is on the left (clockwise end of the edge, vertex k), b on the right.
                 let (a, b) = (body.vertex(k), body.vertex(k + 1));
                 let (Some(sa), Some(sb)) = (mason(&rays, a, c), mason(&rays, b, c)) else {
-                    return PushResult::Ambiguous;
+                    return Pushed::Ambiguous;
                 };
                 // Turning clockwise about a drives b (to its right) down into the plane;
                 // turning counter-clockwise about b drives a (to its left) down.
@@ -367,7 +492,7 @@ pub fn simulate_push(
                 let b_blocked = sb == Sense::CounterClockwise;
                 match (a_blocked, b_blocked) {
                     (true, true) => {
-                        return PushResult::Settled {
+                        return Pushed::Settled {
                             edge: k,
                             final_phi: phi_of(body.theta),
                             rotation_deg: rotated,
@@ -376,10 +501,19 @@ pub fn simulate_push(
                     }
                     (false, true) => (k, sa),
                     (true, false) => ((k + 1) % n, sb),
-                    (false, false) => return PushResult::Ambiguous,
+                    (false, false) => return Pushed::Ambiguous,
                 }
             }
         };
+        // The second plane arrives: the part has turned as far as it may.
+        let remaining = limit - travelled;
+        if remaining <= 0.0 {
+            return Pushed::Turning {
+                phi: phi_of(body.theta),
+                rotation_deg: rotated,
+            };
+        }
+        let step = STEP_DEG.min(remaining);
         // 5. Turn about the pivot: by the step, or exactly onto the next vertex.
         let s = sense.sign();
         let p = body.vertex(pivot);
@@ -396,7 +530,7 @@ pub fn simulate_push(
             }
         }
         let (next, to_hit) = hit.expect("a polygon has more than one vertex");
-        if to_hit <= STEP_DEG + FLUSH_TOL_DEG {
+        if to_hit <= step + FLUSH_TOL_DEG {
             // Snap: the edge between the pivot and `next` lies exactly flat on the plane, its
             // vector along the plane's direction d = +x.
             body.turn_about(p, s * to_hit);
@@ -411,9 +545,9 @@ pub fn simulate_push(
             rotated += s * to_hit;
             travelled += to_hit;
         } else {
-            body.turn_about(p, s * STEP_DEG);
-            rotated += s * STEP_DEG;
-            travelled += STEP_DEG;
+            body.turn_about(p, s * step);
+            rotated += s * step;
+            travelled += step;
         }
         body.touch_plane();
     }
@@ -514,6 +648,45 @@ mod tests {
         assert_eq!(edge, 2);
         assert!((final_phi - 180.0).abs() < 1e-9);
         assert!((rot + 110.0).abs() < 1e-9, "{rot}");
+    }
+
+    /// A push cut short: the counter-clockwise hand check above (phi 70 -> 180 through edge 3
+    /// at 90) stopped after 50 degrees is at phi 120, past the unstable short edge; with no
+    /// limit it is the unlimited push; and a limit of 0 is the start.
+    #[test]
+    fn push_for_stops_after_the_given_rotation() {
+        let rect = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]];
+        match push_for(&rect, [2.0, 0.5], 0.3, 70.0, 60.0, 50.0) {
+            Pushed::Turning { phi, rotation_deg } => {
+                assert!((phi - 120.0).abs() < 1e-9, "{phi}");
+                assert!((rotation_deg - 50.0).abs() < 1e-9, "{rotation_deg}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let r = push_for(&rect, [2.0, 0.5], 0.3, 70.0, 60.0, 20.0);
+        assert!((r.phi().unwrap() - 90.0).abs() < 1e-9, "{r:?}");
+        let r = push_for(&rect, [2.0, 0.5], 0.3, 70.0, 60.0, f64::INFINITY);
+        assert!(
+            r.is_settled() && (r.phi().unwrap() - 180.0).abs() < 1e-9,
+            "{r:?}"
+        );
+        let r = push_for(&rect, [2.0, 0.5], 0.3, 70.0, 60.0, 0.0);
+        assert_eq!(
+            r,
+            Pushed::Turning {
+                phi: 70.0,
+                rotation_deg: 0.0
+            }
+        );
+        // A part that rolls forever reports where it was when the oracle gave up.
+        let oct = regular(8);
+        match push_for(&oct, [0.0, 0.0], 1.0, 5.0, 10.0, f64::INFINITY) {
+            Pushed::Rolls { phi, rotation_deg } => {
+                assert!(rotation_deg > ROLL_LIMIT_DEG);
+                assert!((0.0..360.0).contains(&phi));
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     fn regular(n: usize) -> Vec<[f64; 2]> {
