@@ -5,16 +5,20 @@ use crate::output::{write_all, Out};
 use crate::QueryArgs;
 use crate::{
     partfile, BadInput, DemoArgs, DiagramArgs, DiagramKindArg, Motion, PartsArgs, PlanArgs,
+    UncertaintyArgs,
 };
 use anyhow::{anyhow, Context, Result};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use suregrasp_core::diagram::{Diagram, Label};
-use suregrasp_core::numeric::ANGLE_TOL_DEG;
+use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
+use suregrasp_core::numeric::{friction_angle, ANGLE_TOL_DEG};
 use suregrasp_core::part::{Part, PartError};
+use suregrasp_core::plan::Candidate;
 use suregrasp_core::push::push_stability;
 use suregrasp_core::region::Region;
-use suregrasp_core::report::{self, DiagramReport, FeatureRef};
+use suregrasp_core::report::{self, DiagramReport, FeatureRef, QueryReport};
+use suregrasp_core::uncertainty::{self, Uncertainty};
 use suregrasp_core::{grasp, plan as planner};
 
 pub(crate) fn bad(msg: String) -> anyhow::Error {
@@ -42,8 +46,97 @@ pub(crate) fn check_angle(flag: &str, v: f64) -> Result<f64> {
     }
 }
 
-/// Read, validate and build the part in `path`; warnings go to stderr.
-pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
+/// The uncertainty of the paper's Figure 3 (the triangle, `demo`): friction in (0.15, 0.35),
+/// part orientation +-50 degrees, gripper orientation and motion direction +-5 degrees.
+const FIGURE3: Uncertainty = Uncertainty {
+    mu_min: 0.15,
+    mu_max: 0.35,
+    phi: 5.0,
+    ori: 50.0,
+    delta: 5.0,
+};
+
+/// The friction and uncertainty flags, validated on their own (before the part file is read):
+/// the friction interval they give (`--mu X` is `[X, X]`), if any.
+pub(crate) fn check_uncertainty_flags(f: &UncertaintyArgs) -> Result<Option<[f64; 2]>> {
+    for (flag, v) in [
+        ("--u-phi", f.u_phi),
+        ("--u-ori", f.u_ori),
+        ("--u-delta", f.u_delta),
+    ] {
+        let Some(v) = v else { continue };
+        let mut alone = Uncertainty::exact(0.0);
+        match flag {
+            "--u-phi" => alone.phi = v,
+            "--u-ori" => alone.ori = v,
+            _ => alone.delta = v,
+        }
+        alone
+            .validate()
+            .map_err(|e| bad(format!("{flag}: {}", e.message)))?;
+    }
+    if let Some(m) = check_mu(f.mu)? {
+        return Ok(Some([m, m]));
+    }
+    let (Some(lo), Some(hi)) = (f.mu_min, f.mu_max) else {
+        // (clap insists on both or neither.)
+        return Ok(None);
+    };
+    for (flag, v) in [("--mu-min", lo), ("--mu-max", hi)] {
+        Uncertainty::exact(v)
+            .validate()
+            .map_err(|e| bad(format!("{flag}: {}", e.message)))?;
+    }
+    Uncertainty {
+        mu_min: lo,
+        mu_max: hi,
+        ..Uncertainty::exact(0.0)
+    }
+    .validate()
+    .map_err(|e| bad(format!("--mu-min/--mu-max: {}", e.message)))?;
+    Ok(Some([lo, hi]))
+}
+
+/// Read, validate and build the part in `path` with the uncertainty of its file, the flags
+/// replacing the file's values; warnings go to stderr. The part carries the lowest friction
+/// coefficient; the interval is in the uncertainty.
+pub(crate) fn load(path: &Path, flags: &UncertaintyArgs) -> Result<(Part, Uncertainty)> {
+    let mu = check_uncertainty_flags(flags)?;
+    let label = path.display().to_string();
+    let (part, file_u) = read(path, mu)?;
+    let mut u = file_u;
+    for (v, slot) in [
+        (flags.u_phi, &mut u.phi),
+        (flags.u_ori, &mut u.ori),
+        (flags.u_delta, &mut u.delta),
+    ] {
+        if let Some(v) = v {
+            *slot = v;
+        }
+    }
+    // Each value is valid on its own (the file's and the flags'); only phi + ori can fail, and
+    // only when a flag changed one of them.
+    u.validate().map_err(|e| {
+        if !matches!(e.field, "uncertainty.phi" | "uncertainty.ori") {
+            return bad(format!("{label}: field \"{}\": {}", e.field, e.message));
+        }
+        let mut names: Vec<String> = Vec::new();
+        for (flag, given, field, file_v) in [
+            ("--u-phi", flags.u_phi, "uncertainty.phi", file_u.phi),
+            ("--u-ori", flags.u_ori, "uncertainty.ori", file_u.ori),
+        ] {
+            names.push(match given {
+                Some(_) => flag.to_string(),
+                None => format!("{label}'s {field} = {file_v}"),
+            });
+        }
+        bad(format!("{}: {}", names.join(" with "), e.message))
+    })?;
+    Ok((part, u))
+}
+
+/// Read a part file; `mu` replaces the file's friction.
+fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty)> {
     let label = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
@@ -54,12 +147,132 @@ pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
     build(&label, &stem, &text, mu)
 }
 
-fn build(label: &str, stem: &str, text: &str, mu: Option<f64>) -> Result<Part> {
-    let (part, warnings) = partfile::parse(label, stem, text, mu).map_err(anyhow::Error::new)?;
+/// Read, validate and build the part in `path` for a command that uses one friction
+/// coefficient and no uncertainty (`simulate`, `validate`): a friction interval or an
+/// uncertainty in the file is reported as not used, and the part carries the interval's lowest
+/// coefficient.
+pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
+    let (part, u) = read(path, mu.map(|m| [m, m]))?;
+    if u != Uncertainty::exact(part.mu()) {
+        eprintln!(
+            "warning: {}: this command uses one friction coefficient and no uncertainty; ignoring the file's {}, using mu {}",
+            path.display(),
+            describe_uncertainty(&u),
+            part.mu()
+        );
+    }
+    Ok(part)
+}
+
+fn build(label: &str, stem: &str, text: &str, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty)> {
+    let (part, u, warnings) = partfile::parse(label, stem, text, mu).map_err(anyhow::Error::new)?;
     for w in &warnings {
         eprintln!("warning: {label}: {w}");
     }
-    Ok(part)
+    Ok((part, u))
+}
+
+/// `u` in words, e.g. `mu 0.15 to 0.35, +-5 deg in delta, +-5 deg gripper and +-50 deg part
+/// orientation (+-55 deg in phi)`.
+pub(crate) fn describe_uncertainty(u: &Uncertainty) -> String {
+    let mu = if u.mu_min == u.mu_max {
+        format!("mu {}", u.mu_min)
+    } else {
+        format!("mu {} to {}", u.mu_min, u.mu_max)
+    };
+    format!(
+        "{mu}, +-{} deg in delta, +-{} deg gripper and +-{} deg part orientation (+-{} deg in phi)",
+        u.delta,
+        u.phi,
+        u.ori,
+        u.phi_total()
+    )
+}
+
+/// The part's friction as the header lines print it: `mu 0.25 (friction angle 14.036 deg)`,
+/// or for an interval `mu 0.15 to 0.35 (friction angle 8.531 to 19.290 deg)`.
+fn friction_text(u: &Uncertainty) -> String {
+    if u.mu_min == u.mu_max {
+        format!(
+            "mu {} (friction angle {:.3} deg)",
+            u.mu_min,
+            friction_angle(u.mu_min)
+        )
+    } else {
+        format!(
+            "mu {} to {} (friction angle {:.3} to {:.3} deg)",
+            u.mu_min,
+            u.mu_max,
+            friction_angle(u.mu_min),
+            friction_angle(u.mu_max)
+        )
+    }
+}
+
+/// The assumed uncertainty, as the header lines print it.
+fn assumed_text(u: &Uncertainty) -> String {
+    let mu = if u.mu_min == u.mu_max {
+        format!("mu {}", u.mu_min)
+    } else {
+        format!("mu anywhere in [{}, {}]", u.mu_min, u.mu_max)
+    };
+    format!(
+        "assumed uncertainty: {mu}, +-{} deg in delta, +-{} deg gripper and +-{} deg part orientation (+-{} deg in phi)",
+        u.delta,
+        u.phi,
+        u.ori,
+        u.phi_total()
+    )
+}
+
+/// The caption of a guaranteed diagram's drawing.
+fn svg_caption(u: &Uncertainty) -> String {
+    let mu = if u.mu_min == u.mu_max {
+        format!("μ = {}", u.mu_min)
+    } else {
+        format!("μ anywhere in [{}, {}]", u.mu_min, u.mu_max)
+    };
+    format!(
+        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ. Faint: without uncertainty, at μ = {}.",
+        u.delta,
+        u.phi,
+        u.ori,
+        u.phi_total(),
+        0.5 * (u.mu_min + u.mu_max)
+    )
+}
+
+/// `u` is more than one known friction coefficient.
+fn uncertain(part: &Part, u: &Uncertainty) -> bool {
+    *u != Uncertainty::exact(part.mu())
+}
+
+fn kind_of(kind: DiagramKindArg) -> DiagramKind {
+    match kind {
+        DiagramKindArg::PushStability => DiagramKind::PushStability,
+        DiagramKindArg::SeekAvoidance => DiagramKind::SeekAvoidance,
+        DiagramKindArg::OffsetGrasp => DiagramKind::OffsetGrasp,
+        DiagramKindArg::OffsetGraspPlane2 => DiagramKind::OffsetGraspPlane2,
+        DiagramKindArg::SqueezeGrasp => DiagramKind::SqueezeGrasp,
+        DiagramKindArg::PushGrasp => DiagramKind::PushGrasp,
+    }
+}
+
+/// The diagram of `kind` for `part` under `u`: the nominal diagram when `u` is exact, else the
+/// guaranteed one.
+fn compute_under(kind: DiagramKindArg, part: &Part, u: &Uncertainty) -> Diagram {
+    if uncertain(part, u) {
+        uncertainty::guaranteed(part, kind_of(kind), u)
+    } else {
+        compute(kind, part)
+    }
+}
+
+/// The part at the middle of the friction interval: the nominal diagrams drawn faintly under
+/// the guaranteed ones.
+fn nominal_part(part: &Part, u: &Uncertainty) -> Part {
+    part.with_mu(0.5 * (u.mu_min + u.mu_max))
+        .unwrap_or_else(|_| part.clone())
 }
 
 fn compute(kind: DiagramKindArg, part: &Part) -> Diagram {
@@ -73,11 +286,51 @@ fn compute(kind: DiagramKindArg, part: &Part) -> Diagram {
     }
 }
 
-/// The SVG and JSON documents of a diagram.
-fn documents(part: &Part, diagram: &Diagram) -> Result<(String, String)> {
-    let svg = suregrasp_render::diagram_svg(part, diagram);
-    let mut json = serde_json::to_string_pretty(&DiagramReport::new(part, diagram))
-        .context("cannot serialize the diagram")?;
+/// A diagram's JSON document: the report, plus the uncertainty it is guaranteed under when
+/// that is not exact.
+#[derive(Serialize)]
+struct DiagramDoc {
+    #[serde(flatten)]
+    report: DiagramReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<Uncertainty>,
+}
+
+/// A query answer, plus the uncertainty it was located under when that is not exact.
+#[derive(Serialize)]
+struct QueryDoc {
+    #[serde(flatten)]
+    report: QueryReport,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<Uncertainty>,
+}
+
+/// How a diagram under uncertainty is drawn: the nominal diagram beneath it, and the chosen
+/// move (with the rectangle of the given uncertainty) if any.
+struct Guaranteed<'a> {
+    u: &'a Uncertainty,
+    nominal: &'a Diagram,
+    chosen: Option<[f64; 2]>,
+}
+
+/// The SVG and JSON documents of a diagram; `g` when it is the guaranteed diagram under a
+/// non-exact uncertainty.
+fn documents(part: &Part, diagram: &Diagram, g: Option<&Guaranteed>) -> Result<(String, String)> {
+    let svg = match g {
+        None => suregrasp_render::diagram_svg(part, diagram),
+        Some(g) => suregrasp_render::guaranteed_svg_with_caption(
+            part,
+            g.nominal,
+            diagram,
+            g.chosen.map(|c| (c, [g.u.delta, g.u.phi_total()])),
+            &svg_caption(g.u),
+        ),
+    };
+    let doc = DiagramDoc {
+        report: DiagramReport::new(part, diagram),
+        uncertainty: g.map(|g| *g.u),
+    };
+    let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the diagram")?;
     json.push('\n');
     Ok((svg, json))
 }
@@ -90,9 +343,10 @@ pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// `suregrasp diagram KIND PART [--mu X] [--svg FILE] [--json FILE]`.
+/// `suregrasp diagram KIND PART [--mu X | --mu-min A --mu-max B] [--u-phi D] [--u-ori D]
+/// [--u-delta D] [--svg FILE] [--json FILE]`.
 pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
-    let mu = check_mu(a.mu)?;
+    check_uncertainty_flags(&a.u)?;
     if let (Some(s), Some(j)) = (&a.svg, &a.json) {
         if s == j || same_file(s, j) {
             return Err(bad(format!(
@@ -111,15 +365,26 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
             }
         }
     }
-    let part = load_part(&a.part, mu)?;
-    let diagram = compute(a.kind, &part);
+    let (part, u) = load(&a.part, &a.u)?;
+    let diagram = compute_under(a.kind, &part, &u);
     if a.svg.is_none() && a.json.is_none() {
-        for line in summary(&part, &diagram) {
+        for line in summary(&part, &diagram, &u) {
             out.line(&line)?;
         }
         return Ok(ExitCode::SUCCESS);
     }
-    let (svg, json) = documents(&part, &diagram)?;
+    let nominal;
+    let g = if uncertain(&part, &u) {
+        nominal = compute(a.kind, &nominal_part(&part, &u));
+        Some(Guaranteed {
+            u: &u,
+            nominal: &nominal,
+            chosen: None,
+        })
+    } else {
+        None
+    };
+    let (svg, json) = documents(&part, &diagram, g.as_ref())?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push((p.clone(), svg));
@@ -147,16 +412,30 @@ fn delta_ranges(region: &Region) -> Vec<(f64, f64)> {
 }
 
 /// The human summary of a diagram, one string per line.
-fn summary(part: &Part, diagram: &Diagram) -> Vec<String> {
-    let mut lines = vec![format!(
-        "{}: {} diagram, {} edges, mu {} (friction angle {:.3} deg), {} regions",
-        part.name(),
-        diagram.kind.name(),
-        part.len(),
-        part.mu(),
-        part.alpha(),
-        diagram.regions.len()
-    )];
+fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty) -> Vec<String> {
+    let mut lines = if uncertain(part, u) {
+        vec![
+            format!(
+                "{}: {} diagram guaranteed under uncertainty, {} edges, {}, {} regions",
+                part.name(),
+                diagram.kind.name(),
+                part.len(),
+                friction_text(u),
+                diagram.regions.len()
+            ),
+            format!("  {}", assumed_text(u)),
+        ]
+    } else {
+        vec![format!(
+            "{}: {} diagram, {} edges, mu {} (friction angle {:.3} deg), {} regions",
+            part.name(),
+            diagram.kind.name(),
+            part.len(),
+            part.mu(),
+            part.alpha(),
+            diagram.regions.len()
+        )]
+    };
     for r in &diagram.regions {
         let ranges = delta_ranges(&r.region)
             .iter()
@@ -188,12 +467,15 @@ fn summary(part: &Part, diagram: &Diagram) -> Vec<String> {
     lines
 }
 
-/// `suregrasp query PART --motion push --phi DEG --delta DEG [--mu X]`.
+/// `suregrasp query PART --motion push --phi DEG --delta DEG [--mu X | --mu-min A --mu-max B]
+/// [--u-phi D] [--u-ori D] [--u-delta D]`.
+///
+/// Under uncertainty the move is located in the guaranteed diagram, so `guaranteed` accounts
+/// for all of it and `margin_deg` is the extra uncertainty the move still absorbs.
 pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let phi = check_angle("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
-    let mu = check_mu(a.mu)?;
-    let part = load_part(&a.part, mu)?;
+    let (part, u) = load(&a.part, &a.u)?;
     let (name, kind) = match a.motion {
         Motion::Push => ("push", DiagramKindArg::PushStability),
         Motion::Squeeze => ("squeeze", DiagramKindArg::SqueezeGrasp),
@@ -201,9 +483,12 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
         Motion::Offset2 => ("offset2", DiagramKindArg::OffsetGraspPlane2),
         Motion::PushGrasp => ("push-grasp", DiagramKindArg::PushGrasp),
     };
-    let diagram = compute(kind, &part);
-    let line = serde_json::to_string(&report::query(&part, &diagram, name, phi, delta))
-        .context("cannot serialize the answer")?;
+    let diagram = compute_under(kind, &part, &u);
+    let doc = QueryDoc {
+        report: report::query(&part, &diagram, name, phi, delta),
+        uncertainty: uncertain(&part, &u).then_some(u),
+    };
+    let line = serde_json::to_string(&doc).context("cannot serialize the answer")?;
     out.line(&line)?;
     Ok(ExitCode::SUCCESS)
 }
@@ -216,8 +501,8 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     let mut total = 0;
     for e in EXAMPLES {
         match build(&examples::label(e), e.name, e.text, None) {
-            Ok(part) => {
-                let (f, t) = plan_part(&part, &a.out, out)?;
+            Ok((part, u)) => {
+                let (f, t) = plan_part(&part, &u, &a.out, &Files::all(part.name()), out)?;
                 failed += f;
                 total += t;
             }
@@ -228,16 +513,44 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             }
         }
     }
+    // The paper's Figure 3: the triangle under friction and pose uncertainty.
+    let e = &EXAMPLES[0];
+    match build(
+        &examples::label(e),
+        e.name,
+        e.text,
+        Some([FIGURE3.mu_min, FIGURE3.mu_max]),
+    ) {
+        Ok((part, _)) => {
+            let u = FIGURE3;
+            out.line(&format!(
+                "{} under the uncertainty of Brost's Figure 3:",
+                part.name()
+            ))?;
+            let files = Files {
+                stem: format!("{}-figure3", part.name()),
+                kinds: Some(&[DiagramKind::SqueezeGrasp]),
+            };
+            let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
+            failed += f;
+            total += t;
+        }
+        Err(err) => {
+            eprintln!("error: {err:#}");
+            failed += 1;
+            total += 1;
+        }
+    }
     finish(failed, total)
 }
 
-/// `suregrasp plan PART [--out DIR] [--mu X]`.
+/// `suregrasp plan PART [--out DIR] [--mu X | --mu-min A --mu-max B] [--u-phi D] [--u-ori D]
+/// [--u-delta D]`.
 pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
-    let mu = check_mu(a.mu)?;
-    let part = load_part(&a.part, mu)?;
+    let (part, u) = load(&a.part, &a.u)?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
-    let (failed, total) = plan_part(&part, &a.out, out)?;
+    let (failed, total) = plan_part(&part, &u, &a.out, &Files::all(part.name()), out)?;
     finish(failed, total)
 }
 
@@ -262,13 +575,57 @@ fn label_text(part: &Part, label: Label) -> String {
     }
 }
 
-/// Write every diagram of `part` into `dir` and print the plan. Returns (failed, total) files.
-fn plan_part(part: &Part, dir: &Path, out: &mut Out) -> Result<(usize, usize)> {
-    let p = planner::plan(part);
+/// Which diagrams `plan_part` writes, and how it names them (`STEM-KIND.svg`, `.json`).
+struct Files {
+    stem: String,
+    /// `None`: all six.
+    kinds: Option<&'static [DiagramKind]>,
+}
+
+impl Files {
+    fn all(stem: &str) -> Files {
+        Files {
+            stem: stem.to_string(),
+            kinds: None,
+        }
+    }
+}
+
+/// Write the diagrams of `part` under `u` named by `files` into `dir` and print the plan.
+/// Returns (failed, total) files.
+fn plan_part(
+    part: &Part,
+    u: &Uncertainty,
+    dir: &Path,
+    files: &Files,
+    out: &mut Out,
+) -> Result<(usize, usize)> {
+    let uncertain = uncertain(part, u);
+    let (p, nominal) = if uncertain {
+        (
+            planner::plan_with_uncertainty(part, u),
+            Some(planner::plan(&nominal_part(part, u)).diagrams),
+        )
+    } else {
+        (planner::plan(part), None)
+    };
     let (mut failed, mut total) = (0, 0);
-    for d in &p.diagrams {
-        let (svg, json) = documents(part, d)?;
-        let stem = format!("{}-{}", part.name(), d.kind.name());
+    for (i, d) in p.diagrams.iter().enumerate() {
+        if files.kinds.is_some_and(|k| !k.contains(&d.kind)) {
+            continue;
+        }
+        let g = nominal.as_ref().map(|n| Guaranteed {
+            u,
+            nominal: &n[i],
+            chosen: p
+                .grasp_types
+                .iter()
+                .find(|g| g.kind == d.kind.name())
+                .and_then(|g| g.candidates.first())
+                .map(|c| [c.delta, c.phi]),
+        });
+        let (svg, json) = documents(part, d, g.as_ref())?;
+        let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             total += 1;
             let path = dir.join(format!("{stem}.{ext}"));
@@ -281,13 +638,26 @@ fn plan_part(part: &Part, dir: &Path, out: &mut Out) -> Result<(usize, usize)> {
             }
         }
     }
-    out.line(&format!(
-        "{}: {} edges, mu {} (friction angle {:.3} deg)",
-        part.name(),
-        part.len(),
-        part.mu(),
-        part.alpha()
-    ))?;
+    if uncertain {
+        out.line(&format!(
+            "{}: {} edges, {}",
+            part.name(),
+            part.len(),
+            friction_text(u)
+        ))?;
+        out.line(&format!(
+            "  {}; every move below is guaranteed for all of it",
+            assumed_text(u)
+        ))?;
+    } else {
+        out.line(&format!(
+            "{}: {} edges, mu {} (friction angle {:.3} deg)",
+            part.name(),
+            part.len(),
+            part.mu(),
+            part.alpha()
+        ))?;
+    }
     for g in &p.grasp_types {
         if g.candidates.is_empty() {
             out.line(&format!("  {}: no guaranteed move", g.kind))?;
@@ -299,18 +669,32 @@ fn plan_part(part: &Part, dir: &Path, out: &mut Out) -> Result<(usize, usize)> {
             g.candidates.len()
         ))?;
         for c in &g.candidates {
-            out.line(&format!(
-                "    {}: final phi {:.3}, area {:.1} deg^2; best move delta {:.2} phi {:.2}, margin {:.2} deg",
-                label_text(part, c.label),
-                c.final_phi,
-                c.area_deg2,
-                c.delta,
-                c.phi,
-                c.margin_deg
-            ))?;
+            out.line(&candidate_line(part, c, uncertain.then_some(u)))?;
         }
     }
     Ok((failed, total))
+}
+
+/// One candidate of the plan; under uncertainty with what the move tolerates.
+fn candidate_line(part: &Part, c: &Candidate, u: Option<&Uncertainty>) -> String {
+    let head = format!(
+        "    {}: final phi {:.3}, area {:.1} deg^2; best move delta {:.2} phi {:.2}",
+        label_text(part, c.label),
+        c.final_phi,
+        c.area_deg2,
+        c.delta,
+        c.phi,
+    );
+    match u {
+        None => format!("{head}, margin {:.2} deg", c.margin_deg),
+        Some(u) => {
+            let [d, phi] = c.tolerated(u);
+            format!(
+                "{head}; tolerates +-{d:.2} deg in delta and +-{phi:.2} deg in phi (a margin of {:.2} deg beyond the given)",
+                c.margin_deg
+            )
+        }
+    }
 }
 
 fn finish(failed: usize, total: usize) -> Result<ExitCode> {

@@ -89,6 +89,46 @@ pub enum Motion {
     PushGrasp,
 }
 
+/// The friction coefficient and the uncertainty bounds: each replaces the part file's value.
+#[derive(Args, Debug, Default, Clone)]
+pub struct UncertaintyArgs {
+    /// Finger-part friction coefficient, replacing the file's "mu" (a single value: no friction
+    /// uncertainty).
+    #[arg(
+        long,
+        value_name = "X",
+        allow_negative_numbers = true,
+        conflicts_with_all = ["mu_min", "mu_max"]
+    )]
+    pub mu: Option<f64>,
+    /// Lowest friction coefficient, with --mu-max: the friction is only known to lie in
+    /// [A, B] (replaces the file's "mu").
+    #[arg(
+        long,
+        value_name = "A",
+        allow_negative_numbers = true,
+        requires = "mu_max"
+    )]
+    pub mu_min: Option<f64>,
+    /// Highest friction coefficient, with --mu-min.
+    #[arg(
+        long,
+        value_name = "B",
+        allow_negative_numbers = true,
+        requires = "mu_min"
+    )]
+    pub mu_max: Option<f64>,
+    /// Gripper (plane) orientation error, +- degrees (replaces the file's uncertainty.phi).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub u_phi: Option<f64>,
+    /// Part orientation error, +- degrees (replaces the file's uncertainty.ori).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub u_ori: Option<f64>,
+    /// Motion direction error, +- degrees (replaces the file's uncertainty.delta).
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub u_delta: Option<f64>,
+}
+
 #[derive(Args, Debug)]
 pub struct DiagramArgs {
     /// The diagram to compute.
@@ -96,9 +136,8 @@ pub struct DiagramArgs {
     pub kind: DiagramKindArg,
     /// The part file (JSON).
     pub part: PathBuf,
-    /// Finger-part friction coefficient, replacing the file's "mu".
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
-    pub mu: Option<f64>,
+    #[command(flatten)]
+    pub u: UncertaintyArgs,
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -121,9 +160,8 @@ pub struct QueryArgs {
     /// "not guaranteed".
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub delta: f64,
-    /// Finger-part friction coefficient, replacing the file's "mu".
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
-    pub mu: Option<f64>,
+    #[command(flatten)]
+    pub u: UncertaintyArgs,
 }
 
 #[derive(Args, Debug)]
@@ -133,9 +171,8 @@ pub struct PlanArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
     pub out: PathBuf,
-    /// Finger-part friction coefficient, replacing the file's "mu".
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
-    pub mu: Option<f64>,
+    #[command(flatten)]
+    pub u: UncertaintyArgs,
 }
 
 #[derive(Args, Debug)]

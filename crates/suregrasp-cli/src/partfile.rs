@@ -6,15 +6,20 @@
 //!
 //! * `vertices` (required): at least three `[x, y]` points, either winding; a non-convex outline
 //!   is replaced by its convex hull (with a warning).
-//! * `mu` (required unless `--mu` is given): the finger-part friction coefficient, a number
-//!   `>= 0`.
+//! * `mu` (required unless `--mu` or `--mu-min`/`--mu-max` is given): the finger-part friction
+//!   coefficient, a number `>= 0`, or an interval `{"min": a, "max": b}` (`0 <= a <= b`) when it
+//!   is only known to lie in between.
 //! * `cof` (optional): the centre of friction `[x, y]`, strictly inside the hull; default: the
 //!   area centroid of the outline.
 //! * `name` (optional): a non-empty string; default: the file name without its extension.
+//! * `uncertainty` (optional): `{"phi": D, "ori": D, "delta": D}`, the +- bounds in degrees of
+//!   the gripper orientation, the part orientation and the motion direction; each field
+//!   optional (default 0).
 //!
-//! `null` for an optional field is the same as leaving it out. Unknown and repeated fields are
-//! errors. The interval form of `mu` and the `uncertainty` object are reserved for a later
-//! version and rejected with a "not supported yet" message.
+//! `null` for an optional field (or an optional field of `uncertainty`) is the same as leaving
+//! it out. Unknown and repeated fields are errors, inside `mu` and `uncertainty` too. Whether
+//! the bounds make sense (none negative, `min <= max`, `phi + ori < 180`, `delta < 90`) is
+//! decided by [`Uncertainty::validate`], whose message is reported.
 //!
 //! Every problem becomes one [`BadInput`] message naming the file, the field and the problem.
 
@@ -24,20 +29,37 @@ use serde_json::{Map, Number, Value};
 use std::cell::RefCell;
 use std::fmt;
 use suregrasp_core::part::{Part, PartError, PartWarning};
+use suregrasp_core::uncertainty::Uncertainty;
 
 /// The fields a part file may have, in the order they are documented.
-pub const FIELDS: [&str; 4] = ["name", "vertices", "cof", "mu"];
+pub const FIELDS: [&str; 5] = ["name", "vertices", "cof", "mu", "uncertainty"];
+
+/// The fields of the `uncertainty` object, in the order they are documented.
+pub const UNCERTAINTY_FIELDS: [&str; 3] = ["phi", "ori", "delta"];
+
+/// The fields of the interval form of `mu`.
+pub const MU_FIELDS: [&str; 2] = ["min", "max"];
+
+/// The interval form of `mu`, as messages show it.
+const MU_INTERVAL: &str = r#"{"min": a, "max": b}"#;
+
+/// A validated part file: the part (built with the lowest friction coefficient), the
+/// uncertainty it states (its friction interval, after any override, and its angle bounds,
+/// zero when absent) and the warnings about its outline.
+pub type Parsed = (Part, Uncertainty, Vec<PartWarning>);
 
 /// Parse and validate the text of a part file.
 ///
 /// `label` is how the file is named in messages (its path as given); `stem` is the default part
-/// name; `mu_override` is a (validated) `--mu` that replaces the file's `mu`.
+/// name; `mu_override` is a (validated) friction interval `[min, max]` from the command line
+/// (`--mu X` is `[X, X]`) that replaces the file's `mu`. The file's own `mu`, if any, must be
+/// valid all the same.
 pub fn parse(
     label: &str,
     stem: &str,
     text: &str,
-    mu_override: Option<f64>,
-) -> Result<(Part, Vec<PartWarning>), BadInput> {
+    mu_override: Option<[f64; 2]>,
+) -> Result<Parsed, BadInput> {
     let fail = |field: Option<&str>, problem: String| {
         BadInput(match field {
             Some(f) => format!("{label}: field \"{f}\": {problem}"),
@@ -62,13 +84,6 @@ pub fn parse(
         ));
     };
     for key in obj.keys() {
-        if key == "uncertainty" {
-            return Err(fail(
-                Some(key),
-                "uncertainty is not supported yet (a later version will accept it); remove the field"
-                    .into(),
-            ));
-        }
         if !FIELDS.contains(&key.as_str()) {
             let hint = match suggest(key) {
                 Some(s) => format!(" (did you mean \"{s}\"?)"),
@@ -77,7 +92,7 @@ pub fn parse(
             return Err(fail(
                 Some(key),
                 format!(
-                    "unknown field{hint}; a part file has the fields \"name\", \"vertices\", \"cof\" and \"mu\""
+                    "unknown field{hint}; a part file has the fields \"name\", \"vertices\", \"cof\", \"mu\" and \"uncertainty\""
                 ),
             ));
         }
@@ -127,28 +142,62 @@ pub fn parse(
         Some(v) => Some(point(v).map_err(|(sub, p)| fail(Some(&format!("cof{sub}")), p))?),
     };
 
-    let file_mu = match present("mu") {
-        None => None,
-        Some(Value::Number(n)) => {
-            let mu = n.as_f64().unwrap_or(f64::NAN);
-            if !(mu.is_finite() && mu >= 0.0) {
-                return Err(fail(Some("mu"), PartError::BadMu { mu }.to_string()));
-            }
-            Some(mu)
-        }
-        Some(Value::Object(_)) => return Err(fail(
-            Some("mu"),
-            "the interval form {\"min\": a, \"max\": b} is not supported yet; give a single number"
-                .into(),
-        )),
-        Some(v) => {
+    // The file's friction: one number or an interval, each value checked on its own.
+    let check_mu = |field: &str, v: &Value| -> Result<f64, BadInput> {
+        let Value::Number(n) = v else {
             return Err(fail(
-                Some("mu"),
+                Some(field),
                 format!("expected a number, found {}", describe(v)),
-            ))
+            ));
+        };
+        let mu = n.as_f64().unwrap_or(f64::NAN);
+        Uncertainty::exact(mu)
+            .validate()
+            .map_err(|e| fail(Some(field), e.message))?;
+        Ok(mu)
+    };
+    let file_mu: Option<[f64; 2]> = match present("mu") {
+        None => None,
+        Some(Value::Object(interval)) => {
+            check_keys(interval, &MU_FIELDS, "the interval form of \"mu\"", |k| {
+                format!("mu.{k}")
+            })
+            .map_err(|(f, p)| fail(Some(&f), p))?;
+            let mut bounds = [0.0; 2];
+            for (slot, key) in bounds.iter_mut().zip(MU_FIELDS) {
+                let field = format!("mu.{key}");
+                *slot = match interval.get(key).filter(|v| !v.is_null()) {
+                    None => {
+                        return Err(fail(
+                            Some(&field),
+                            "missing; the interval form of \"mu\" is {\"min\": a, \"max\": b}, e.g. {\"min\": 0.15, \"max\": 0.35}"
+                                .into(),
+                        ))
+                    }
+                    Some(v) => check_mu(&field, v)?,
+                };
+            }
+            let u = Uncertainty {
+                mu_min: bounds[0],
+                mu_max: bounds[1],
+                ..Uncertainty::exact(0.0)
+            };
+            u.validate().map_err(|e| fail(Some(e.field), e.message))?;
+            Some(bounds)
+        }
+        Some(Value::Number(_)) => {
+            let mu = check_mu("mu", &obj["mu"])?;
+            Some([mu, mu])
+        }
+        Some(v) => {
+            let problem = format!(
+                "expected a number, found {} (for a friction interval: {MU_INTERVAL})",
+                describe(v)
+            );
+            return Err(fail(Some("mu"), problem));
         }
     };
-    let mu = match (mu_override, file_mu) {
+    let [mu_min, mu_max] = match (mu_override, file_mu) {
         (Some(mu), _) | (None, Some(mu)) => mu,
         (None, None) => return Err(fail(
             Some("mu"),
@@ -157,13 +206,100 @@ pub fn parse(
         )),
     };
 
-    Part::new(&name, &vertices, cof, mu).map_err(|e| {
+    let mut u = Uncertainty {
+        mu_min,
+        mu_max,
+        ..Uncertainty::exact(0.0)
+    };
+    match present("uncertainty") {
+        None => {}
+        Some(Value::Object(fields)) => {
+            check_keys(fields, &UNCERTAINTY_FIELDS, "the \"uncertainty\" object", |k| {
+                format!("uncertainty.{k}")
+            })
+            .map_err(|(f, p)| fail(Some(&f), p))?;
+            for key in UNCERTAINTY_FIELDS {
+                let field = format!("uncertainty.{key}");
+                let Some(v) = fields.get(key).filter(|v| !v.is_null()) else {
+                    continue;
+                };
+                let Value::Number(n) = v else {
+                    return Err(fail(
+                        Some(&field),
+                        format!("expected a number of degrees, found {}", describe(v)),
+                    ));
+                };
+                let d = n.as_f64().unwrap_or(f64::NAN);
+                // Each bound on its own first, so the message names the field at fault.
+                let mut alone = Uncertainty::exact(0.0);
+                *angle_mut(&mut alone, key) = d;
+                alone
+                    .validate()
+                    .map_err(|e| fail(Some(&field), e.message))?;
+                *angle_mut(&mut u, key) = d;
+            }
+            // Then together (phi + ori).
+            u.validate().map_err(|e| fail(Some(e.field), e.message))?;
+        }
+        Some(v) => {
+            return Err(fail(
+                Some("uncertainty"),
+                format!(
+                    "expected an object such as {{\"phi\": 2, \"ori\": 10, \"delta\": 3}} (+- bounds in degrees), found {}",
+                    describe(v)
+                ),
+            ))
+        }
+    }
+    let mu = mu_min;
+
+    let (part, warnings) = Part::new(&name, &vertices, cof, mu).map_err(|e| {
         let field = match &e {
             PartError::NonFiniteVertex { index, .. } => format!("vertices[{index}]"),
             other => other.field().to_string(),
         };
         fail(Some(&field), e.to_string())
-    })
+    })?;
+    Ok((part, u, warnings))
+}
+
+/// The angle bound `key` (`phi`, `ori` or `delta`) of `u`.
+fn angle_mut<'a>(u: &'a mut Uncertainty, key: &str) -> &'a mut f64 {
+    match key {
+        "phi" => &mut u.phi,
+        "ori" => &mut u.ori,
+        _ => &mut u.delta,
+    }
+}
+
+/// Reject a key of the nested object `obj` that is not in `known`; on error, the field's path
+/// (from `path`) and the problem. `what` names the object in the message.
+fn check_keys(
+    obj: &Map<String, Value>,
+    known: &[&str],
+    what: &str,
+    path: impl Fn(&str) -> String,
+) -> Result<(), (String, String)> {
+    for key in obj.keys() {
+        if !known.contains(&key.as_str()) {
+            let names: Vec<String> = known.iter().map(|k| format!("\"{k}\"")).collect();
+            let list = match names.split_last() {
+                Some((last, rest)) if !rest.is_empty() => {
+                    format!("{} and {last}", rest.join(", "))
+                }
+                _ => names.join(""),
+            };
+            let hint = match closest(key, known) {
+                Some(s) => format!(" (did you mean \"{s}\"?)"),
+                None => String::new(),
+            };
+            return Err((
+                path(key),
+                format!("unknown field{hint}; {what} has the fields {list}"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A point `[x, y]`; on error, the sub-path (`""` or `"[k]"`) and the problem.
@@ -213,20 +349,23 @@ fn describe(v: &Value) -> String {
 /// The known field closest to an unknown one, ignoring case (edit distance at most 1 for short
 /// names, 2 up to five letters, 3 beyond).
 fn suggest(unknown: &str) -> Option<&'static str> {
+    closest(unknown, &FIELDS)
+}
+
+/// The name in `known` closest to `unknown`, by the rule of [`suggest`].
+fn closest<'a>(unknown: &str, known: &[&'a str]) -> Option<&'a str> {
     let u = unknown.to_ascii_lowercase();
     let limit = match u.chars().count() {
         0..=3 => 1,
         4..=5 => 2,
         _ => 3,
     };
-    FIELDS
+    known
         .iter()
-        .chain(["uncertainty"].iter())
         .map(|f| (edit_distance(&u, f), *f))
         .filter(|(d, _)| *d <= limit)
         .min_by_key(|(d, _)| *d)
         .map(|(_, f)| f)
-        .filter(|f| *f != "uncertainty")
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -377,6 +516,76 @@ mod tests {
         parse("p.json", "p", text, None).unwrap_err().0
     }
 
+    const TRI: &str = r#""vertices": [[0, 0], [10, 0], [3, 2.5]]"#;
+
+    #[test]
+    fn interval_mu_and_uncertainty() {
+        let (p, u, _) = parse(
+            "p.json",
+            "p",
+            &format!(
+                r#"{{{TRI}, "mu": {{"min": 0.15, "max": 0.35}}, "uncertainty": {{"phi": 5, "ori": 50, "delta": null}}}}"#
+            ),
+            None,
+        )
+        .unwrap();
+        assert_eq!(p.mu(), 0.15);
+        assert_eq!(
+            u,
+            Uncertainty {
+                mu_min: 0.15,
+                mu_max: 0.35,
+                phi: 5.0,
+                ori: 50.0,
+                delta: 0.0
+            }
+        );
+        // A plain mu and no uncertainty: exact.
+        let (_, u, _) = parse("p.json", "p", &format!(r#"{{{TRI}, "mu": 0.3}}"#), None).unwrap();
+        assert_eq!(u, Uncertainty::exact(0.3));
+        // An override replaces the interval, which must still be valid.
+        let (p, u, _) = parse(
+            "p.json",
+            "p",
+            &format!(r#"{{{TRI}, "mu": {{"min": 0.1, "max": 0.2}}}}"#),
+            Some([0.4, 0.5]),
+        )
+        .unwrap();
+        assert_eq!((p.mu(), u.mu_min, u.mu_max), (0.4, 0.4, 0.5));
+        let e = parse(
+            "p.json",
+            "p",
+            &format!(r#"{{{TRI}, "mu": {{"min": 0.3, "max": 0.2}}}}"#),
+            Some([0.4, 0.5]),
+        )
+        .unwrap_err()
+        .0;
+        assert!(e.contains("field \"mu\""), "{e}");
+    }
+
+    #[test]
+    fn bad_intervals_and_bounds_name_their_field() {
+        for (text, expect) in [
+            (r#""mu": {"min": -0.1, "max": 0.2}"#, "field \"mu.min\": the friction coefficient must be a finite number >= 0, got -0.1"),
+            (r#""mu": {"min": 0.1, "max": -2}"#, "field \"mu.max\""),
+            (r#""mu": {"min": 0.3, "max": 0.2}"#, "field \"mu\": the friction interval has min 0.3 > max 0.2"),
+            (r#""mu": {"min": 0.3}"#, "field \"mu.max\": missing"),
+            (r#""mu": {"min": 0.1, "max": 0.2, "mid": 0.15}"#, "field \"mu.mid\": unknown field"),
+            (r#""mu": {"min": "0.1", "max": 0.2}"#, "field \"mu.min\": expected a number"),
+            (r#""mu": [0.1, 0.2]"#, "field \"mu\": expected a number, found an array of 2 values (for a friction interval"),
+            (r#""mu": 0.2, "uncertainty": {"ori": -1}"#, "field \"uncertainty.ori\": an uncertainty bound must be a finite number of degrees >= 0, got -1"),
+            (r#""mu": 0.2, "uncertainty": {"ori": 200}"#, "field \"uncertainty.ori\": phi + ori = 200"),
+            (r#""mu": 0.2, "uncertainty": {"phi": 100, "ori": 80}"#, "field \"uncertainty.phi\": phi + ori = 180 degrees covers every orientation"),
+            (r#""mu": 0.2, "uncertainty": {"delta": 90}"#, "field \"uncertainty.delta\": delta = 90 degrees covers every direction"),
+            (r#""mu": 0.2, "uncertainty": {"psi": 1}"#, "field \"uncertainty.psi\": unknown field (did you mean \"phi\"?); the \"uncertainty\" object has the fields \"phi\", \"ori\" and \"delta\""),
+            (r#""mu": 0.2, "uncertainty": {"phi": "1"}"#, "field \"uncertainty.phi\": expected a number of degrees"),
+            (r#""mu": 0.2, "uncertainty": 5"#, "field \"uncertainty\": expected an object"),
+        ] {
+            let e = err(&format!("{{{TRI}, {text}}}"));
+            assert!(e.contains(expect), "{text}: {e}");
+        }
+    }
+
     #[test]
     fn paths_name_the_failing_field() {
         let e = err(r#"{"vertices": [[0, 0], [1, 1e999], [0, 1]], "mu": 0.1}"#);
@@ -408,16 +617,18 @@ mod tests {
         assert_eq!(suggest("Name"), Some("name"));
         assert_eq!(suggest("colour"), None);
         assert_eq!(suggest("points"), None);
-        assert_eq!(suggest("uncertainy"), None);
+        assert_eq!(suggest("uncertainy"), Some("uncertainty"));
+        assert_eq!(closest("ory", &UNCERTAINTY_FIELDS), Some("ori"));
+        assert_eq!(closest("maximum", &MU_FIELDS), None);
     }
 
     #[test]
     fn defaults_and_override() {
-        let (p, w) = parse(
+        let (p, _, w) = parse(
             "x.json",
             "stem",
             r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]], "cof": null}"#,
-            Some(0.5),
+            Some([0.5, 0.5]),
         )
         .unwrap();
         assert!(w.is_empty());

@@ -265,15 +265,38 @@ fn bad_mu() {
         &format!("{{{TRI}, \"mu\": -0.1}}"),
         &["field \"mu\": the friction coefficient must be a finite number >= 0, got -0.1"],
     );
+    // The interval form is accepted now; a bad interval names its field (more cases in
+    // tests/uncertainty.rs).
     assert_bad(
         "interval_mu",
-        &format!("{{{TRI}, \"mu\": {{\"min\": 0.2, \"max\": 0.3}}}}"),
-        &["field \"mu\"", "not supported yet"],
+        &format!("{{{TRI}, \"mu\": {{\"min\": 0.3, \"max\": 0.2}}}}"),
+        &["field \"mu\": the friction interval has min 0.3 > max 0.2"],
     );
+    let dir = tempfile::tempdir().unwrap();
+    let part = dir.path().join("interval.json");
+    fs::write(
+        &part,
+        format!("{{{TRI}, \"mu\": {{\"min\": 0.2, \"max\": 0.3}}}}"),
+    )
+    .unwrap();
+    let r = run(&[
+        "query",
+        s(&part),
+        "--motion",
+        "push",
+        "--phi",
+        "10",
+        "--delta",
+        "90",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let q: Value = serde_json::from_str(&r.stdout).unwrap();
+    assert_eq!(q["uncertainty"]["mu_min"], 0.2);
+    assert_eq!(q["uncertainty"]["mu_max"], 0.3);
 }
 
 #[test]
-fn unknown_repeated_and_unsupported_fields() {
+fn unknown_and_repeated_fields() {
     assert_bad(
         "colour",
         &format!("{{{TRI}, \"mu\": 0.25, \"colour\": \"red\"}}"),
@@ -284,10 +307,12 @@ fn unknown_repeated_and_unsupported_fields() {
         r#"{"vertice": [[0, 0], [10, 0], [3, 2.5]], "mu": 0.25}"#,
         &["field \"vertice\": unknown field (did you mean \"vertices\"?)"],
     );
+    // The uncertainty object is accepted now; an unknown field inside it is caught like the
+    // others (more cases in tests/uncertainty.rs).
     assert_bad(
         "uncertainty",
-        &format!("{{{TRI}, \"mu\": 0.25, \"uncertainty\": {{\"phi\": 1}}}}"),
-        &["field \"uncertainty\"", "not supported yet"],
+        &format!("{{{TRI}, \"mu\": 0.25, \"uncertainty\": {{\"phy\": 1}}}}"),
+        &["field \"uncertainty.phy\": unknown field (did you mean \"phi\"?)"],
     );
     assert_bad(
         "duplicate",
@@ -681,7 +706,7 @@ fn demo_writes_every_diagram_of_every_example() {
     let out = dir.path().join("demo");
     let r = run(&["demo", "--out", s(&out)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(wrote_lines(&r.stdout), 60, "{}", r.stdout);
+    assert_eq!(wrote_lines(&r.stdout), 62, "{}", r.stdout);
     let mut expected: Vec<String> = NAMES
         .iter()
         .flat_map(|n| {
@@ -690,6 +715,11 @@ fn demo_writes_every_diagram_of_every_example() {
                 .flat_map(move |k| [format!("{n}-{k}.json"), format!("{n}-{k}.svg")])
         })
         .collect();
+    // And the triangle under the uncertainty of the paper's Figure 3.
+    expected.extend([
+        "triangle-figure3-squeeze-grasp.json".to_string(),
+        "triangle-figure3-squeeze-grasp.svg".to_string(),
+    ]);
     expected.sort();
     assert_eq!(listing(&out), expected);
     for n in NAMES {
@@ -714,7 +744,7 @@ fn demo_works_from_any_directory_with_the_default_out() {
     let dir = tempfile::tempdir().unwrap();
     let r = run_in(Some(dir.path()), &["demo"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 60);
+    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 62);
 }
 
 #[test]
@@ -730,12 +760,12 @@ fn demo_reports_a_failed_item_and_goes_on() {
         r.stderr
     );
     assert!(
-        r.stderr.contains("1 of 60 files could not be written"),
+        r.stderr.contains("1 of 62 files could not be written"),
         "{}",
         r.stderr
     );
-    assert_eq!(wrote_lines(&r.stdout), 59, "{}", r.stdout);
-    assert_eq!(listing(dir.path()).len(), 60, "no temporary files left");
+    assert_eq!(wrote_lines(&r.stdout), 61, "{}", r.stdout);
+    assert_eq!(listing(dir.path()).len(), 62, "no temporary files left");
 }
 
 #[test]

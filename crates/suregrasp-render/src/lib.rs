@@ -40,6 +40,11 @@
 //! * The push-grasp diagram carries no seek lines of its own; they are added from the part's
 //!   seek/avoidance analysis (exact, like everything else).
 //!
+//! [`guaranteed_svg`] draws a diagram guaranteed under uncertainty (Figures 3, 59-61) the same
+//! way, over the nominal diagram drawn faintly (class `nominal`), with the chosen move and its
+//! uncertainty rectangle (class `chosen`) and legend rows explaining both
+//! (`uncertainty-legend`).
+//!
 //! Everything drawn is the computed geometry itself: region polygons from
 //! [`Region::polygons`](suregrasp_core::region::Region::polygons) and boundary segments from
 //! [`Diagram::boundaries`], written as exact vector paths (coordinates rounded to 1/100 px).
@@ -69,8 +74,11 @@
 //! ```
 
 mod layout;
+mod shrunk;
 mod squeezing;
 mod style;
+
+pub use shrunk::{guaranteed_svg, guaranteed_svg_with_caption};
 
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -150,6 +158,54 @@ fn screen(p: [f64; 2]) -> [f64; 2] {
 /// (delta 0-180 across, phi 0-360 up) with the part drawn beside it; squeezing diagrams also
 /// get plane #2's axes and a sketch of every grasp's final configuration.
 pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
+    compose(part, diagram, None)
+}
+
+/// What a drawing adds to the plain diagram drawing (the guaranteed diagrams of `shrunk.rs`).
+struct Overlay {
+    /// Replaces the title.
+    title: String,
+    /// Drawn beneath the regions.
+    under: Group,
+    /// Drawn over the regions, their boundaries and labels, beneath the axes.
+    over: Option<Group>,
+    /// Legend rows below the usual legend: the group from `[x, top]`, and its bottom.
+    legend: Box<dyn Fn(f64, f64) -> (Group, f64)>,
+}
+
+/// The title of the plain drawing of `diagram`.
+fn plain_title(part: &Part, diagram: &Diagram) -> String {
+    format!(
+        "{} — {} — μ = {}, α = {:.2}°",
+        part_name(part),
+        diagram.kind.name(),
+        part.mu(),
+        diagram.alpha
+    )
+}
+
+/// The part's name, or `part` when it has none.
+fn part_name(part: &Part) -> &str {
+    if part.name().is_empty() {
+        "part"
+    } else {
+        part.name()
+    }
+}
+
+/// The boundaries drawn for `diagram`: its own, plus the part's seek lines on a push-grasp
+/// diagram (which has none of its own).
+fn drawn_boundaries(diagram: &Diagram, palette: &Palette) -> Vec<Boundary> {
+    let mut drawn = diagram.boundaries.clone();
+    if diagram.kind == DiagramKind::PushGrasp && !drawn.iter().any(|b| b.kind == BoundaryKind::Seek)
+    {
+        drawn.extend(palette.seek_lines());
+    }
+    drawn
+}
+
+/// The drawing of `diagram`, with `overlay`'s additions if any.
+fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>) -> String {
     let n = part.len();
     let labelled = n <= MAX_LABELLED_FEATURES;
     let squeezing = diagram.kind != DiagramKind::PushStability;
@@ -162,39 +218,31 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
             _ => None,
         })
         .collect();
-    let title = format!(
-        "{} — {} — μ = {}, α = {:.2}°",
-        if part.name().is_empty() {
-            "part"
-        } else {
-            part.name()
-        },
-        diagram.kind.name(),
-        part.mu(),
-        diagram.alpha
-    );
+    let title = overlay.map_or_else(|| plain_title(part, diagram), |o| o.title.clone());
     // The push-grasp diagram has no seek lines of its own (its regions are push regions); they
     // come from the part's seek/avoidance analysis, so every squeezing diagram shows them.
-    let mut drawn = diagram.boundaries.clone();
-    if diagram.kind == DiagramKind::PushGrasp && !drawn.iter().any(|b| b.kind == BoundaryKind::Seek)
-    {
-        drawn.extend(palette.seek_lines());
-    }
+    let drawn = drawn_boundaries(diagram, &palette);
 
-    let mut plot = Group::new()
+    let mut plot = Group::new();
+    if let Some(o) = overlay {
+        plot = plot.add(o.under.clone());
+    }
+    plot = plot
         .add(regions(part, diagram, &palette))
         .add(edge_lines(part, squeezing))
         .add(boundaries(&drawn))
-        .add(region_labels(part, diagram, &drawn, &palette, squeezing))
-        .add(axes(squeezing))
-        .add(margin_labels(
-            part,
-            &palette.edges,
-            &stable,
-            labelled,
-            squeezing,
-        ));
-    let (width, height, side) = if squeezing {
+        .add(region_labels(part, diagram, &drawn, &palette, squeezing));
+    if let Some(over) = overlay.and_then(|o| o.over.as_ref()) {
+        plot = plot.add(over.clone());
+    }
+    plot = plot.add(axes(squeezing)).add(margin_labels(
+        part,
+        &palette.edges,
+        &stable,
+        labelled,
+        squeezing,
+    ));
+    let (width, mut height, mut side, legend_x, legend_bottom) = if squeezing {
         plot = plot.add(squeezing::plane2_axes());
         if !diagram
             .regions
@@ -221,10 +269,17 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
             ))
             .add(sketches)
             .add(legend);
-        (SQ_WIDTH, HEIGHT.max(bottom + 16.0), side)
+        (
+            SQ_WIDTH,
+            HEIGHT.max(bottom + 16.0),
+            side,
+            SQ_PANEL_X,
+            bottom,
+        )
     } else {
         let has_rolls = diagram.regions.iter().any(|r| r.label == Label::Rolls);
         let part_box = [PANEL_X, PANEL_Y, PANEL_W, PANEL_H];
+        let (legend, bottom) = legend(has_rolls);
         let side = Group::new()
             .add(part_panel(
                 part,
@@ -233,9 +288,14 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
                 labelled,
                 part_box,
             ))
-            .add(legend(has_rolls));
-        (WIDTH, HEIGHT, side)
+            .add(legend);
+        (WIDTH, HEIGHT, side, PANEL_X, bottom)
     };
+    if let Some(o) = overlay {
+        let (extra, bottom) = (o.legend)(legend_x, legend_bottom + 20.0);
+        side = side.add(extra);
+        height = height.max(bottom + 16.0);
+    }
 
     let doc = Document::new()
         .set("width", num(width))
@@ -1019,8 +1079,8 @@ fn part_panel(
     )
 }
 
-/// Line styles, explained.
-fn legend(has_rolls: bool) -> Group {
+/// Line styles, explained; returns the legend and its bottom.
+fn legend(has_rolls: bool) -> (Group, f64) {
     let x = PANEL_X + 10.0;
     let mut y = PANEL_Y + PANEL_H + 28.0;
     let mut g = Group::new().set("class", "legend");
@@ -1094,7 +1154,7 @@ fn legend(has_rolls: bool) -> Group {
     for (k, note) in notes.iter().enumerate() {
         g = g.add(text(x, y + 6.0 + k as f64 * 15.0, note, 10.5, "start").set("fill", "#444444"));
     }
-    g
+    (g, y + 6.0 + (notes.len() - 1) as f64 * 15.0)
 }
 
 #[cfg(test)]
