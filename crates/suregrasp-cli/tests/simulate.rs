@@ -2,34 +2,9 @@
 
 use serde_json::Value;
 use std::fs;
-use std::path::Path;
-use std::process::Command;
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_suregrasp"))
-        .args(args)
-        .output()
-        .expect("run suregrasp");
-    Run {
-        code: out.status.code().expect("exit code"),
-        stdout: String::from_utf8(out.stdout).expect("utf-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("utf-8 stderr"),
-    }
-}
-
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../parts")
-        .join(format!("{name}.json"))
-        .to_string_lossy()
-        .into_owned()
-}
+mod common;
+use common::*;
 
 fn simulate(extra: &[&str]) -> Value {
     let mut args = vec!["simulate"];
