@@ -146,8 +146,8 @@ impl Band {
             maybe_up: Switch::below(phi_c, alpha_hi, alpha_lo, hi),
         }
     }
-    /// `T_V(delta)` at the lowest friction... precisely: below `t_min` the part turns clockwise
-    /// (phi decreases) for every friction in the interval.
+    /// Below `t_min` the part turns clockwise (phi decreases) for every friction in the
+    /// interval.
     pub fn t_min(&self, delta: f64) -> f64 {
         (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha_hi, self.phi_c + self.alpha_lo)
     }

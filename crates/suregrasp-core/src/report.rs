@@ -239,9 +239,11 @@ pub struct OutcomeReport {
 }
 
 /// The answer to "what happens if I move like this?".
+///
+/// Only `plane1` is filled for a push; squeezing motions also carry `plane2`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct QueryReport {
-    /// `push`.
+    /// `push`, `squeeze`, `offset`, `offset2` or `push-grasp`.
     pub motion: &'static str,
     /// Plane orientation, degrees.
     pub phi: f64,

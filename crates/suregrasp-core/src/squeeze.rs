@@ -34,8 +34,8 @@
 //! use suregrasp_core::{part::Part, squeeze::seek_avoidance, contact_pairs::Feature};
 //! let (rect, _) = Part::new("rect", &[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None, 0.0).unwrap();
 //! let sa = seek_avoidance(&rect);
-//! // Frictionless 2:1 rectangle: the long edges (e1 against e3, both ways) are the seeks
-//! // reached from most orientations; the short ones are seeks too (width minima).
+//! // Frictionless 2:1 rectangle: every edge flat against the opposite edge is a width
+//! // minimum, so a seek line; squeezing near e1's orientation ends on e1.
 //! assert_eq!(sa.seeks.len(), 4);
 //! let b = sa.basin_of(10.0).unwrap();
 //! assert_eq!(sa.seeks[sa.basins[b].seek].pair.plane1, Feature::Edge(0));
