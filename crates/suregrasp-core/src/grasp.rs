@@ -181,15 +181,21 @@ pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
         .collect();
     let mut extra = seek_lines(sa);
     for a in &sa.avoidances {
-        regions.push(LabelledRegion {
-            label: Label::Wedged {
-                plane1: a.pair.plane1,
-                plane2: a.pair.plane2,
-            },
-            final_phi: f64::NAN,
-            region: band(a.lo, a.hi),
-        });
-        for phi in [a.lo, a.hi] {
+        // Wedging is guaranteed only where it happens for every friction value; the rest of the
+        // avoidance region (possible wedging) bounds the basins but is labelled nothing.
+        let mut lines = vec![a.lo, a.hi];
+        if let Some((lo, hi)) = a.sure {
+            regions.push(LabelledRegion {
+                label: Label::Wedged {
+                    plane1: a.pair.plane1,
+                    plane2: a.pair.plane2,
+                },
+                final_phi: f64::NAN,
+                region: band(lo, hi),
+            });
+            lines.extend([lo, hi].into_iter().filter(|&p| p != a.lo && p != a.hi));
+        }
+        for phi in lines {
             extra.extend(Boundary::wrapped(
                 BoundaryKind::Avoidance,
                 [0.0, phi],

@@ -70,6 +70,11 @@ pub struct Avoidance {
     pub hi: f64,
     /// Orientation normal to the pair's line.
     pub phi_s: f64,
+    /// The part of `(lo, hi)` where the pair wedges for *every* friction angle of the
+    /// interval (the lowest one's extent, `phi_s +- alpha_lo`), open; `None` if nowhere. Equal
+    /// to `(lo, hi)` at a single friction value. Between the two the part may wedge or turn
+    /// on: no outcome is guaranteed there (Section VI).
+    pub sure: Option<(f64, f64)>,
 }
 
 /// The open phi interval that squeezing carries to one seek line.
@@ -157,7 +162,9 @@ enum Item {
         seek: Option<usize>,
     },
     /// An edge pair that wedges for some friction values in the interval but not all: the
-    /// part may stop there, so it bounds basins (Section VI).
+    /// part may stop there, so it bounds basins (Section VI). In general position the (V-V)
+    /// avoidance span beside it already reaches it at the highest friction (the pair's
+    /// wedging angle is that V-V pair's angle to its normal); the trap decides the tie.
     Trap {
         phi: f64,
     },
@@ -231,11 +238,16 @@ pub fn seek_avoidance_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> SeekA
                 });
             }
             if hi > lo {
+                let (slo, shi) = (
+                    p.phi_min.max(phi_s - alpha_lo),
+                    p.phi_max.min(phi_s + alpha_lo),
+                );
                 avoidances.push(Avoidance {
                     pair: *p,
                     lo,
                     hi,
                     phi_s,
+                    sure: (shi > slo).then_some((slo, shi)),
                 });
                 items.push(Item::Span {
                     lo,
