@@ -30,6 +30,8 @@
 use crate::numeric::ANGLE_TOL_DEG;
 use serde::Serialize;
 
+mod erosion;
+
 /// A trapezoid `{d0 <= delta <= d1, lo(delta) <= phi <= hi(delta)}` with `lo`, `hi` linear.
 #[derive(Copy, Clone, Debug, PartialEq, Serialize)]
 pub struct Trapezoid {
@@ -173,12 +175,14 @@ impl Region {
     }
 
     fn trap_at(&self, delta: f64, phi: f64) -> Option<&Trapezoid> {
-        // Trapezoids sorted by d0; several may share a delta (after clipping), so scan the few
-        // whose span contains delta.
-        let start = self.traps.partition_point(|t| t.d1 < delta);
-        self.traps[start..]
+        // Trapezoids are sorted by d0 only: their d1 are not monotone (a long trapezoid may
+        // precede short ones), so every trapezoid starting at or before delta is a candidate.
+        // (A binary search on d1 here once skipped the long one: see the regression test
+        // `trap_at_finds_a_long_trapezoid_behind_short_ones`.)
+        let end = self.traps.partition_point(|t| t.d0 <= delta);
+        self.traps[..end]
             .iter()
-            .take_while(|t| t.d0 <= delta)
+            .filter(|t| t.d1 >= delta)
             .find(|t| {
                 let candidates = [phi, phi - 360.0, phi + 360.0, phi - 720.0, phi + 720.0];
                 candidates
@@ -519,15 +523,13 @@ impl Region {
     /// The moves whose whole uncertainty rectangle `[delta - ud, delta + ud] x [phi - up, phi +
     /// up]` lies inside the region (Section VI's shrinking, done exactly): a Minkowski erosion.
     ///
-    /// The region is split into runs of delta-contiguous trapezoids with one phi interval per
-    /// delta (every region the diagrams build is one or a few such runs). For a run with
-    /// bottom `lo(t)` and top `hi(t)`, the eroded run is
-    /// `max_{|t - delta| <= ud} lo(t) + up <= phi <= min_{|t - delta| <= ud} hi(t) - up`:
-    /// sliding-window extrema of piecewise-linear functions, computed exactly by cutting at
-    /// every `breakpoint +- ud` and at the crossings of the candidate lines. Runs are eroded
-    /// separately, so a rectangle that would fit only by straddling two runs is not counted:
-    /// the result is never larger than the exact erosion, and equal to it when the region is
-    /// one run.
+    /// The rectangle is the sum of a vertical and a horizontal segment, so the erosion is
+    /// done in phi (every cross-section of constant delta, a union of intervals, shrinks
+    /// interval by interval) and then in delta (the region re-cut into horizontal-sided
+    /// trapezoids from its outline, each delta interval shrunk, and cut back): see
+    /// `region/erosion.rs`. Regions whose cross-sections split and merge (squeeze-grasp
+    /// regions) are eroded as a whole, so rectangles straddling a split count. Cost:
+    /// O(T log T + T k) for T trapezoids and at most k boundary crossings of a line.
     pub fn erode(&self, ud: f64, up: f64) -> Region {
         if self.periodic {
             // Whole vertical strips: only delta shrinks.
@@ -539,167 +541,7 @@ impl Region {
                 .collect();
             return Region::periodic_strips(&strips);
         }
-        let mut out = Vec::new();
-        for run in self.runs() {
-            erode_run(&run, ud, up, &mut out);
-        }
-        Region::new(coalesce(out))
-    }
-
-    /// Maximal delta-contiguous chains of trapezoids whose phi intervals overlap across each
-    /// cut (one interval per delta).
-    fn runs(&self) -> Vec<Vec<Trapezoid>> {
-        let mut runs: Vec<Vec<Trapezoid>> = Vec::new();
-        let mut open: Vec<usize> = Vec::new();
-        for t in &self.traps {
-            let next = open.iter().position(|&r| {
-                let last = runs[r].last().expect("runs are non-empty");
-                (last.d1 - t.d0).abs() <= ANGLE_TOL_DEG && last.lo1.max(t.lo0) < last.hi1.min(t.hi0)
-            });
-            match next {
-                Some(k) => {
-                    let r = open[k];
-                    runs[r].push(*t);
-                }
-                None => {
-                    runs.push(vec![*t]);
-                    open.push(runs.len() - 1);
-                }
-            }
-            open.retain(|&r| runs[r].last().expect("non-empty").d1 >= t.d0 - ANGLE_TOL_DEG);
-        }
-        runs
-    }
-}
-
-/// A linear function of delta, `a + b * delta`.
-#[derive(Copy, Clone, Debug)]
-struct Lin {
-    a: f64,
-    b: f64,
-}
-
-impl Lin {
-    fn at(&self, x: f64) -> f64 {
-        self.a + self.b * x
-    }
-    fn through(x0: f64, y0: f64, x1: f64, y1: f64) -> Lin {
-        let b = if x1 == x0 { 0.0 } else { (y1 - y0) / (x1 - x0) };
-        Lin { a: y0 - b * x0, b }
-    }
-    fn constant(y: f64) -> Lin {
-        Lin { a: y, b: 0.0 }
-    }
-}
-
-/// Erode one run (contiguous trapezoids, one interval per delta) into `out`.
-fn erode_run(run: &[Trapezoid], ud: f64, up: f64, out: &mut Vec<Trapezoid>) {
-    let (d_lo, d_hi) = (run[0].d0, run[run.len() - 1].d1);
-    let (x_lo, x_hi) = (d_lo + ud, d_hi - ud);
-    if x_hi - x_lo <= ANGLE_TOL_DEG {
-        return;
-    }
-    // Bottom and top of the run as line pieces on [d0, d1].
-    let lo: Vec<(f64, f64, Lin)> = run
-        .iter()
-        .map(|t| (t.d0, t.d1, Lin::through(t.d0, t.lo0, t.d1, t.lo1)))
-        .collect();
-    let hi: Vec<(f64, f64, Lin)> = run
-        .iter()
-        .map(|t| (t.d0, t.d1, Lin::through(t.d0, t.hi0, t.d1, t.hi1)))
-        .collect();
-    // Within an elementary x-interval the window's ends stay in fixed pieces, so each piece
-    // contributes a fixed line: the window extreme of a linear piece is at one of its ends or at
-    // a window end.
-    let mut xs: Vec<f64> = vec![x_lo, x_hi];
-    for t in run {
-        for d in [t.d0, t.d1] {
-            for x in [d - ud, d + ud] {
-                if x > x_lo && x < x_hi {
-                    xs.push(x);
-                }
-            }
-        }
-    }
-    xs.sort_by(f64::total_cmp);
-    xs.dedup_by(|p, q| (*p - *q).abs() <= ANGLE_TOL_DEG);
-    // Candidate lines for max (bottom) / min (top) of a piece over the window at x in (x0, x1).
-    let cands = |pieces: &[(f64, f64, Lin)], xm: f64| -> Vec<Lin> {
-        let (w0, w1) = (xm - ud, xm + ud);
-        let mut v = Vec::new();
-        for &(p0, p1, f) in pieces {
-            if p1 <= w0 || p0 >= w1 {
-                continue;
-            }
-            // The window's part of this piece: [max(p0, w0), min(p1, w1)]; each end is either
-            // a fixed piece end (constant) or a window end (moves with x: x - ud or x + ud).
-            let left = if p0 >= w0 {
-                Lin::constant(f.at(p0))
-            } else {
-                Lin {
-                    a: f.a - f.b * ud,
-                    b: f.b,
-                }
-            };
-            let right = if p1 <= w1 {
-                Lin::constant(f.at(p1))
-            } else {
-                Lin {
-                    a: f.a + f.b * ud,
-                    b: f.b,
-                }
-            };
-            // A linear piece's extremes over an interval are at its ends.
-            v.push(left);
-            v.push(right);
-        }
-        v
-    };
-    for w in xs.windows(2) {
-        let (x0, x1) = (w[0], w[1]);
-        if x1 - x0 <= ANGLE_TOL_DEG {
-            continue;
-        }
-        let xm = 0.5 * (x0 + x1);
-        let bottoms = cands(&lo, xm);
-        let tops = cands(&hi, xm);
-        // Cut where any two candidate lines cross, so max/min are linear on each sub-interval.
-        let mut cuts = vec![x0, x1];
-        let all: Vec<Lin> = bottoms.iter().chain(tops.iter()).copied().collect();
-        for i in 0..all.len() {
-            for j in i + 1..all.len() {
-                let db = all[i].b - all[j].b;
-                if db != 0.0 {
-                    let x = (all[j].a - all[i].a) / db;
-                    if x > x0 && x < x1 {
-                        cuts.push(x);
-                    }
-                }
-            }
-        }
-        cuts.sort_by(f64::total_cmp);
-        let bottom = |x: f64| bottoms.iter().map(|l| l.at(x)).fold(f64::MIN, f64::max) + up;
-        let top = |x: f64| tops.iter().map(|l| l.at(x)).fold(f64::MAX, f64::min) - up;
-        for c in cuts.windows(2) {
-            let (u0, u1) = (c[0], c[1]);
-            if u1 - u0 <= ANGLE_TOL_DEG {
-                continue;
-            }
-            let (lo0, lo1, hi0, hi1) = (bottom(u0), bottom(u1), top(u0), top(u1));
-            if hi0 >= lo0 - ANGLE_TOL_DEG
-                && hi1 >= lo1 - ANGLE_TOL_DEG
-                && (hi0 - lo0 > ANGLE_TOL_DEG || hi1 - lo1 > ANGLE_TOL_DEG)
-            {
-                out.push(Trapezoid {
-                    d0: u0,
-                    d1: u1,
-                    lo0,
-                    lo1,
-                    hi0: hi0.max(lo0),
-                    hi1: hi1.max(lo1),
-                });
-            }
-        }
+        Region::new(erosion::erode_any(self, ud, up))
     }
 }
 
@@ -941,6 +783,38 @@ pub fn linf_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Regression (found by the monotonicity proptest of `tests/uncertainty.rs` on a squeeze-grasp
+    /// region): trapezoids sorted by d0 have non-monotone d1, and a binary search on d1 skipped
+    /// the long trapezoid holding the move, so `contains` said no.
+    #[test]
+    fn trap_at_finds_a_long_trapezoid_behind_short_ones() {
+        let t = |d0: f64, d1: f64, lo: f64, hi: f64| Trapezoid {
+            d0,
+            d1,
+            lo0: lo,
+            lo1: lo,
+            hi0: hi,
+            hi1: hi,
+        };
+        let r = Region::new(vec![
+            t(0.0, 100.0, 0.0, 50.0),
+            t(100.0, 110.0, -50.0, -10.0),
+            t(100.0, 180.0, -10.0, 50.0),
+            t(110.0, 120.0, -50.0, -20.0),
+            t(120.0, 180.0, -45.0, -20.0),
+        ]);
+        for delta in [101.0, 115.0, 128.0, 170.0] {
+            assert!(r.contains(delta, 20.0), "delta {delta}");
+            assert!(
+                r.contains(delta, 20.0 + 360.0),
+                "delta {delta}, other branch"
+            );
+        }
+        assert!(r.contains(130.0, -30.0));
+        assert!(!r.contains(130.0, -15.0));
+        assert!(!r.contains(130.0, 60.0));
+    }
 
     #[test]
     fn best_move_of_a_rectangle_is_its_centre() {

@@ -1,0 +1,99 @@
+//! `Region::erode` against its definition: a move is in the eroded region iff its whole
+//! rectangle `[delta +- ud] x [phi +- up]` lies in the region. Checked on the regions of real
+//! diagrams of random parts (push-stability regions are single runs; squeeze-grasp regions
+//! split and merge), at random points, by sampling the rectangle on a grid.
+use proptest::prelude::*;
+use proptest::test_runner::{Config, FileFailurePersistence};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use suregrasp_core::grasp::squeeze_grasp;
+use suregrasp_core::part::Part;
+use suregrasp_core::push::push_stability;
+use suregrasp_core::region::Region;
+
+fn part_strategy() -> impl Strategy<Value = Part> {
+    (
+        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..9),
+        0.0f64..1.0,
+    )
+        .prop_filter_map("degenerate", |(pts, mu)| {
+            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
+            let (p, _) = Part::new("random", &pts, None, mu).ok()?;
+            (p.area() > 0.1).then_some(p)
+        })
+}
+
+/// Is every point of a `k x k` grid over the rectangle in `r`? (`Region::contains` excludes
+/// points within ANGLE_TOL_DEG of the outline, so the grid is pulled in by a hair.)
+fn rectangle_inside(r: &Region, d: f64, p: f64, ud: f64, up: f64, k: usize) -> bool {
+    let (ud, up) = (ud - 1e-7, up - 1e-7);
+    (0..k).all(|i| {
+        (0..k).all(|j| {
+            let s = 2.0 * i as f64 / (k - 1) as f64 - 1.0;
+            let t = 2.0 * j as f64 / (k - 1) as f64 - 1.0;
+            r.contains(d + s * ud, p + t * up)
+        })
+    })
+}
+
+fn check(r: &Region, ud: f64, up: f64, rng: &mut StdRng) -> Result<usize, TestCaseError> {
+    let e = r.erode(ud, up);
+    prop_assert!(e.area() <= r.area() + 1e-6);
+    let Some((lo, hi)) = r.phi_range() else {
+        return Ok(0);
+    };
+    let mut checked = 0;
+    for _ in 0..60 {
+        let (d, p) = (rng.random_range(0.0..180.0), rng.random_range(lo..hi));
+        let dist = e.margin(d, p);
+        if e.contains(d, p) {
+            if dist > 1e-6 {
+                prop_assert!(
+                    rectangle_inside(r, d, p, ud, up, 9),
+                    "({}, {}) eroded by ({}, {}): kept, but its rectangle leaves the region",
+                    d,
+                    p,
+                    ud,
+                    up
+                );
+                checked += 1;
+            }
+        } else if dist > 0.05 {
+            // Well outside the erosion: the rectangle, grown by a little, must leave the
+            // region somewhere on a fine grid.
+            prop_assert!(
+                !rectangle_inside(r, d, p, ud + 0.02, up + 0.02, 41),
+                "({}, {}) eroded by ({}, {}): dropped, but its rectangle fits",
+                d,
+                p,
+                ud,
+                up
+            );
+            checked += 1;
+        }
+    }
+    Ok(checked)
+}
+
+proptest! {
+    #![proptest_config(Config {
+        cases: 48,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    })]
+
+    #[test]
+    fn erosion_keeps_exactly_the_moves_whose_rectangle_fits(
+        part in part_strategy(), ud in 0.0f64..12.0, up in 0.0f64..25.0, seed in any::<u64>()
+    ) {
+        let mut rng = StdRng::seed_from_u64(seed);
+        for d in [push_stability(&part), squeeze_grasp(&part)] {
+            for lr in &d.regions {
+                if lr.region.is_periodic() {
+                    continue;
+                }
+                check(&lr.region, ud, up, &mut rng)?;
+            }
+        }
+    }
+}
