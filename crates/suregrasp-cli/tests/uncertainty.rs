@@ -529,11 +529,15 @@ fn plan_under_the_figure3_setting_lists_both_squeeze_grasps() {
         lines[2],
         "  squeeze-grasp: 2 reachable grasp(s), best first"
     );
-    for (line, label) in [
-        (lines[3], "(e1,V3) [e1 = input 0-1, V3 = input 2]"),
-        (lines[4], "(V3,e1) [V3 = input 2, e1 = input 0-1]"),
+    // The two grasps are mirror images with equal margins: either may come first.
+    for label in [
+        "(e1,V3) [e1 = input 0-1, V3 = input 2]",
+        "(V3,e1) [V3 = input 2, e1 = input 0-1]",
     ] {
-        assert!(line.starts_with(&format!("    {label}: ")), "{line}");
+        let line = *lines[3..5]
+            .iter()
+            .find(|l| l.starts_with(&format!("    {label}: ")))
+            .unwrap_or_else(|| panic!("{label} in {:?}", &lines[3..5]));
         let [d, phi, m] = tolerances(line);
         assert!(m > 1.0, "{line}");
         // Tolerated = given + margin (to the printed precision).

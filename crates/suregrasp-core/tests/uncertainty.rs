@@ -87,9 +87,8 @@ proptest! {
         }
     }
 
-    /// More friction uncertainty never adds guaranteed pushes, and neither does a larger
-    /// rectangle (push regions are single runs, one phi interval per delta, where erosion is
-    /// exact; for regions of several runs erosion is conservative: see `Region::erode`).
+    /// More friction uncertainty never adds guaranteed moves to any diagram, and neither does
+    /// a larger rectangle.
     #[test]
     fn more_uncertainty_never_adds_guaranteed_moves(
         part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
@@ -103,17 +102,25 @@ proptest! {
             ..u
         };
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-        // FIXME: the squeeze-grasp diagram under a friction interval is not yet monotone: a
-        // proptest run found interior moves (margin > 0.01) guaranteed for a wider interval but
-        // not for a narrower one (random triangles, mu about 0.24-0.43). Until that is found and
-        // fixed the property is asserted for the push diagrams only; see the session note.
-        let cases = [
-            (DiagramKind::PushStability, friction_only, more_friction),
-            (DiagramKind::PushStability, u, more),
-        ];
+        // Every diagram, friction interval alone and with a larger rectangle. (The
+        // squeeze-grasp case once failed here twice over: `Region::contains` skipped a long
+        // trapezoid behind short ones, and erosion lost rectangles straddling a split of a
+        // region's cross-section.)
+        let mut cases = Vec::new();
+        for kind in [
+            DiagramKind::PushStability,
+            DiagramKind::SeekAvoidance,
+            DiagramKind::OffsetGrasp,
+            DiagramKind::OffsetGraspPlane2,
+            DiagramKind::SqueezeGrasp,
+            DiagramKind::PushGrasp,
+        ] {
+            cases.push((kind, friction_only, more_friction));
+            cases.push((kind, u, more));
+        }
         for (kind, a, b) in cases {
             let (small, big) = (guaranteed(&part, kind, &a), guaranteed(&part, kind, &b));
-            for _ in 0..150 {
+            for _ in 0..60 {
                 let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
                 if let Location::Inside(j) = big.locate(delta, phi) {
                     // Compared away from the outlines, where rounding of constructed lines

@@ -1,0 +1,229 @@
+//! The squeezing diagrams under uncertainty against brute force with the two-plane simulator
+//! (`suregrasp_oracle::squeeze`): for a move in a guaranteed region, every start on a grid
+//! over its uncertainty rectangle, for friction values across the interval including both
+//! ends, run through every execution the diagram promises (which plane first, delays from none
+//! to until settled), must end in the region's label. A failure here means a guaranteed region
+//! holds a move some execution under the given uncertainty does not honour.
+use proptest::prelude::*;
+use proptest::test_runner::{Config, FileFailurePersistence};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use suregrasp_core::contact_pairs::Feature as CoreFeature;
+use suregrasp_core::diagram::{DiagramKind, Label, Location};
+use suregrasp_core::part::Part;
+use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
+use suregrasp_oracle::squeeze::{
+    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
+};
+use suregrasp_oracle::{push_for, Pushed};
+
+/// Moves closer than this (max-norm, degrees) to their guaranteed region's outline are not
+/// checked: the grid's corners then lie on the nominal outline, where rounding decides.
+const MARGIN_DEG: f64 = 0.5;
+
+fn part_strategy() -> impl Strategy<Value = Part> {
+    prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..8).prop_filter_map("degenerate", |pts| {
+        let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
+        let (p, _) = Part::new("random", &pts, None, 0.3).ok()?;
+        (p.area() > 0.1).then_some(p)
+    })
+}
+
+fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
+    (
+        0.0f64..0.8,
+        0.0f64..0.3,
+        0.0f64..6.0,
+        0.0f64..15.0,
+        0.0f64..6.0,
+    )
+        .prop_map(|(mu_min, w, phi, ori, delta)| Uncertainty {
+            mu_min,
+            mu_max: mu_min + w,
+            phi,
+            ori,
+            delta,
+        })
+}
+
+fn feature(f: CoreFeature) -> Feature {
+    match f {
+        CoreFeature::Vertex(i) => Feature::Vertex(i),
+        CoreFeature::Edge(k) => Feature::Edge(k),
+    }
+}
+
+fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
+    match (label, got) {
+        (
+            Label::Grasp { plane1, plane2 },
+            SqueezeResult::Grasp {
+                plane1: g1,
+                plane2: g2,
+                final_phi: gphi,
+            },
+        ) => {
+            feature(plane1) == g1
+                && feature(plane2) == g2
+                && ((gphi - final_phi + 180.0).rem_euclid(360.0) - 180.0).abs() < 1e-6
+        }
+        (
+            Label::Wedged {
+                plane1: CoreFeature::Vertex(i),
+                plane2: CoreFeature::Vertex(j),
+            },
+            SqueezeResult::Wedged { plane1, plane2, .. },
+        ) => (i, j) == (plane1, plane2),
+        _ => false,
+    }
+}
+
+/// Every execution of the move `(delta, phi)` at friction `mu` that `kind` promises, and its
+/// outcome.
+fn outcomes(
+    kind: DiagramKind,
+    part: &Part,
+    mu: f64,
+    delta: f64,
+    phi: f64,
+    rng: &mut StdRng,
+) -> Vec<(Plane, Option<Delay>, SqueezeResult)> {
+    let (v, c) = (part.vertices(), part.cof());
+    let firsts: &[Plane] = match kind {
+        DiagramKind::OffsetGrasp => &[Plane::One],
+        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
+        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
+        DiagramKind::PushGrasp => &[],
+        _ => return vec![(Plane::One, None, squeeze_from(v, mu, phi))],
+    };
+    let mut runs: Vec<(Plane, Delay)> = Vec::new();
+    if kind == DiagramKind::PushGrasp {
+        runs.push((Plane::One, Delay::UntilSettled));
+    }
+    for &f in firsts {
+        let (p, d) = match f {
+            Plane::One => (phi, delta),
+            Plane::Two => ((phi + 180.0).rem_euclid(360.0), 180.0 - delta),
+        };
+        let whole = match push_for(v, c, mu, p, d, f64::INFINITY) {
+            Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
+            _ => 360.0,
+        };
+        runs.push((f, Delay::Rotation(0.0)));
+        runs.push((f, Delay::Rotation(rng.random::<f64>() * whole)));
+        runs.push((f, Delay::UntilSettled));
+    }
+    runs.into_iter()
+        .map(|(f, d)| (f, Some(d), simulate_squeeze(v, c, mu, phi, delta, f, d)))
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(Config {
+        cases: 40,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    })]
+
+    #[test]
+    fn guaranteed_squeezes_hold_over_the_whole_rectangle_and_friction_interval(
+        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+    ) {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let mus = [u.mu_min, u.mu_max, 0.5 * (u.mu_min + u.mu_max)];
+        for kind in [
+            DiagramKind::SeekAvoidance,
+            DiagramKind::OffsetGrasp,
+            DiagramKind::OffsetGraspPlane2,
+            DiagramKind::SqueezeGrasp,
+            DiagramKind::PushGrasp,
+        ] {
+            let d = guaranteed(&part, kind, &u);
+            let mut checked = 0;
+            for _ in 0..100 {
+                if checked >= 2 {
+                    break;
+                }
+                let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
+                let Location::Inside(i) = d.locate(delta, phi) else { continue };
+                if d.regions[i].region.margin(delta, phi) < MARGIN_DEG {
+                    continue;
+                }
+                let (want, final_phi) = (d.regions[i].label, d.regions[i].final_phi);
+                // A 3 x 3 grid over the rectangle, corners included.
+                for a in 0..3 {
+                    for b in 0..3 {
+                        let dd = delta + u.delta * (a as f64 - 1.0);
+                        let pp = phi + u.phi_total() * (b as f64 - 1.0);
+                        for &mu in &mus {
+                            for (first, delay, got) in outcomes(kind, &part, mu, dd, pp, &mut rng) {
+                                prop_assert!(agrees(want, final_phi, got),
+                                    "{:?}: move ({}, {}) labelled {:?}: start ({}, {}) mu {} {:?} first, {:?}: {:?}; {:?}",
+                                    kind, delta, phi, want, dd, pp, mu, first, delay, got, u);
+                            }
+                        }
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+}
+
+/// Friction threshold (coefficient) above which a point contact pair wedges, if any: the
+/// pair wedges iff `lambda, rho < 90 + alpha`.
+fn wedge_threshold(part: &Part, p: &suregrasp_core::contact_pairs::ContactPair) -> Option<f64> {
+    let (l, r) = suregrasp_core::squeeze::wedging_angles(part, p, p.phi_min);
+    let a = l.max(r) - 90.0;
+    (a > 1.0 && a < 60.0).then(|| a.to_radians().tan())
+}
+
+proptest! {
+    #![proptest_config(Config {
+        cases: 40,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    })]
+
+    /// A friction interval straddling a contact pair's wedging threshold: the pair (and the
+    /// (V-V) avoidance regions beside it) wedges for part of the interval only, so moves near
+    /// it are guaranteed neither to pass it nor to wedge there. The interval is chosen around
+    /// one pair's threshold, moves are taken near that pair, and the friction values include
+    /// both sides of the threshold. (This is the case that labelled possible wedging as
+    /// wedged: `Avoidance::sure`.)
+    #[test]
+    fn friction_interval_straddling_a_wedging_threshold(
+        part in part_strategy(), pick in any::<prop::sample::Index>(), seed in any::<u64>()
+    ) {
+        let sa = suregrasp_core::squeeze::seek_avoidance(&part);
+        let traps: Vec<(f64, f64)> = sa
+            .pairs
+            .iter()
+            .filter(|p| p.is_point())
+            .filter_map(|p| Some((p.phi_min, wedge_threshold(&part, p)?)))
+            .collect();
+        prop_assume!(!traps.is_empty());
+        let (trap_phi, mu_c) = traps[pick.index(traps.len())];
+        let u = Uncertainty { mu_min: 0.8 * mu_c, mu_max: 1.2 * mu_c, phi: 0.0, ori: 0.0, delta: 0.0 };
+        let mus = [u.mu_min, u.mu_max, 1.01 * mu_c, 0.99 * mu_c];
+        let mut rng = StdRng::seed_from_u64(seed);
+        for kind in [DiagramKind::SeekAvoidance, DiagramKind::SqueezeGrasp, DiagramKind::PushGrasp] {
+            let d = guaranteed(&part, kind, &u);
+            for _ in 0..40 {
+                let (delta, phi) = (rng.random_range(1.0..179.0), trap_phi + rng.random_range(-30.0..30.0));
+                let Location::Inside(i) = d.locate(delta, phi) else { continue };
+                if d.regions[i].region.margin(delta, phi) < 0.05 {
+                    continue;
+                }
+                let (want, final_phi) = (d.regions[i].label, d.regions[i].final_phi);
+                for &mu in &mus {
+                    for (first, delay, got) in outcomes(kind, &part, mu, delta, phi, &mut rng) {
+                        prop_assert!(agrees(want, final_phi, got),
+                            "{:?}: move ({}, {}) labelled {:?}: mu {} {:?} first, {:?}: {:?}; trap at {} (mu {})",
+                            kind, delta, phi, want, mu, first, delay, got, trap_phi, mu_c);
+                    }
+                }
+            }
+        }
+    }
+}
