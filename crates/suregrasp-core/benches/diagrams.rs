@@ -1,6 +1,6 @@
 //! Cost of the analysis for random convex n-gons: the push-stability diagram alone, and the
 //! full set of diagrams (push-stability, seek/avoidance, both offset-grasp, squeeze-grasp,
-//! push-grasp).
+//! push-grasp), and the whole plan, nominal and under uncertainty.
 //!
 //! Run: `cargo bench -p suregrasp-core --bench diagrams`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -9,6 +9,8 @@ use suregrasp_core::grasp::{
     offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram,
     squeeze_grasp_with, Analysis,
 };
+use suregrasp_core::plan::{plan, plan_with_uncertainty};
+use suregrasp_core::uncertainty::Uncertainty;
 use suregrasp_core::{part::Part, push::push_stability};
 
 const SIZES: [usize; 5] = [3, 10, 100, 1000, 10000];
@@ -60,5 +62,35 @@ fn all(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, push, all);
+/// The whole plan (every diagram, best move per grasp), nominal and under the paper's Figure 3
+/// uncertainty (robust flows, erosion of every region, best moves of the guaranteed regions).
+fn plans(c: &mut Criterion) {
+    let u = Uncertainty {
+        mu_min: 0.15,
+        mu_max: 0.35,
+        phi: 5.0,
+        ori: 50.0,
+        delta: 5.0,
+    };
+    for (name, uncertain) in [("plan_nominal", false), ("plan_uncertain", true)] {
+        let mut g = c.benchmark_group(name);
+        g.sample_size(10);
+        for n in SIZES {
+            let part = random_convex(n, 7);
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+                b.iter(|| {
+                    if uncertain {
+                        plan_with_uncertainty(std::hint::black_box(p), &u)
+                    } else {
+                        plan(std::hint::black_box(p))
+                    }
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group!(benches, push, all, plans);
 criterion_main!(benches);

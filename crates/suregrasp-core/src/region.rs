@@ -238,14 +238,7 @@ impl Region {
     /// of the largest axis-aligned square centred there that stays inside, when the point is
     /// inside. `phi` is compared in every branch (mod 360).
     pub fn margin(&self, delta: f64, phi: f64) -> f64 {
-        let segs = self.outline();
-        let mut best = f64::INFINITY;
-        for (a, b) in &segs {
-            for m in [-720.0, -360.0, 0.0, 360.0, 720.0] {
-                best = best.min(linf_to_segment([delta, phi + m], *a, *b));
-            }
-        }
-        best
+        margin_to(&self.outline(), delta, phi)
     }
 
     /// The region wrapped into `phi` in `[0, 360]`, as simple polygons (counter-clockwise,
@@ -387,16 +380,21 @@ impl Region {
     /// parts of nearly equal size.
     pub fn best_move(&self) -> Option<([f64; 2], f64)> {
         let mut best: Option<([f64; 2], f64)> = None;
-        let mut cands: Vec<([f64; 2], f64)> = self
-            .traps
-            .iter()
-            .filter_map(largest_square)
-            .map(|(c, _)| (c, self.margin(c[0], c[1])))
+        // The outline once for all margin evaluations (each is then O(outline)); candidates
+        // ranked by their own trapezoid's square, a lower bound of their margin, so only a few
+        // margins are computed before the search (keeps the cost near-linear in the region).
+        let segs = self.outline();
+        let mut own: Vec<([f64; 2], f64)> = self.traps.iter().filter_map(largest_square).collect();
+        own.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let mut cands: Vec<([f64; 2], f64)> = own
+            .into_iter()
+            .take(8)
+            .map(|(c, _)| (c, margin_to(&segs, c[0], c[1])))
             .collect();
         cands.sort_by(|a, b| b.1.total_cmp(&a.1));
         for (c, m) in cands.into_iter().take(4) {
-            let (c, m) = self.improve(c, m);
-            let c = self.toward_natural(c, m);
+            let (c, m) = self.improve(&segs, c, m);
+            let c = self.toward_natural(&segs, c, m);
             if best.is_none_or(|b| m > b.1) {
                 best = Some((c, m));
             }
@@ -406,8 +404,8 @@ impl Region {
 
     /// Among centres with the same margin, prefer the one nearest the "natural" push
     /// `delta = 90` (Figure 8): slide toward it while the margin does not drop.
-    fn toward_natural(&self, c: [f64; 2], m: f64) -> [f64; 2] {
-        let ok = |d: f64| self.trap_at(d, c[1]).is_some() && self.margin(d, c[1]) >= m - 1e-9;
+    fn toward_natural(&self, segs: &[Segment], c: [f64; 2], m: f64) -> [f64; 2] {
+        let ok = |d: f64| self.trap_at(d, c[1]).is_some() && margin_to(segs, d, c[1]) >= m - 1e-9;
         if ok(90.0) {
             return [90.0, c[1]];
         }
@@ -424,7 +422,7 @@ impl Region {
         [good, c[1]]
     }
 
-    fn improve(&self, mut c: [f64; 2], mut m: f64) -> ([f64; 2], f64) {
+    fn improve(&self, segs: &[Segment], mut c: [f64; 2], mut m: f64) -> ([f64; 2], f64) {
         let mut step = (m * 0.5).max(1e-3);
         let dirs = [
             [1.0, 0.0],
@@ -443,7 +441,7 @@ impl Region {
                 if self.trap_at(p[0], p[1]).is_none() {
                     continue;
                 }
-                let mp = self.margin(p[0], p[1]);
+                let mp = margin_to(segs, p[0], p[1]);
                 if mp > m + 1e-12 {
                     c = p;
                     m = mp;
@@ -459,6 +457,17 @@ impl Region {
         }
         (c, m)
     }
+}
+
+/// Max-norm distance from `(delta, phi)` to the outline `segs`, every phi branch compared.
+fn margin_to(segs: &[Segment], delta: f64, phi: f64) -> f64 {
+    let mut best = f64::INFINITY;
+    for (a, b) in segs {
+        for m in [-720.0, -360.0, 0.0, 360.0, 720.0] {
+            best = best.min(linf_to_segment([delta, phi + m], *a, *b));
+        }
+    }
+    best
 }
 
 /// The largest axis-aligned square inside one trapezoid: maximise `r` subject to the square
