@@ -9,8 +9,10 @@
 //!   over the edge's middle, 0 over an end, negative beyond it. A well-balanced grasp resists
 //!   the part's weight turning it out of the fingers when lifted.
 //!
-//! Candidates are ranked by margin first (rounded to [`MARGIN_STEP_DEG`], so that moves of
-//! practically equal tolerance are not separated by noise), then firmness, then balance.
+//! Candidates are ranked by margin first (rounded down to [`MARGIN_STEP_DEG`] steps, so that
+//! moves of practically equal tolerance are not separated by noise), then firmness, then
+//! balance, then the margin at [`FIRMNESS_STEP_DEG`] resolution ([`decide`] says which one
+//! decided).
 //!
 //! # Examples
 //!
@@ -58,14 +60,62 @@ pub fn quality(part: &Part, seek: &Seek, alpha_lo: f64) -> Quality {
     }
 }
 
-/// The ranking order of two candidates given as `(margin_deg, quality)`: better first.
+/// Firmness values (degrees) are compared at this resolution, balance at
+/// [`BALANCE_STEP`], and margins within one [`MARGIN_STEP_DEG`] step at this one too: values
+/// that round to the same multiple are equal. Mirror-image grasps differ only by rounding
+/// noise (1e-12), which must not decide a ranking; these are also the precisions the summary
+/// prints, so every decision it explains is visible in its numbers.
+pub const FIRMNESS_STEP_DEG: f64 = 0.01;
+/// The resolution of balance comparisons (see [`FIRMNESS_STEP_DEG`]).
+pub const BALANCE_STEP: f64 = 0.001;
+
+/// What decided the order of two candidates ([`decide`]).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Decider {
+    /// Their margins are in different [`MARGIN_STEP_DEG`] steps.
+    Margin,
+    /// Same margin step; firmness differs.
+    Firmness,
+    /// Same margin step and firmness; balance differs.
+    Balance,
+    /// Same margin step, firmness and balance; the margins differ at [`FIRMNESS_STEP_DEG`].
+    FineMargin,
+    /// Equal in all of these.
+    Tie,
+}
+
+/// The ranking order of two candidates given as `(margin_deg, quality)` (better first), and
+/// which criterion decided it.
+pub fn decide(a: (f64, Quality), b: (f64, Quality)) -> (Ordering, Decider) {
+    let floor = |m: f64| (m / MARGIN_STEP_DEG).floor();
+    let round = |v: f64, step: f64| (v / step).round();
+    let steps = [
+        (floor(b.0).total_cmp(&floor(a.0)), Decider::Margin),
+        (
+            round(b.1.firmness_deg, FIRMNESS_STEP_DEG)
+                .total_cmp(&round(a.1.firmness_deg, FIRMNESS_STEP_DEG)),
+            Decider::Firmness,
+        ),
+        (
+            round(b.1.balance, BALANCE_STEP).total_cmp(&round(a.1.balance, BALANCE_STEP)),
+            Decider::Balance,
+        ),
+        (
+            round(b.0, FIRMNESS_STEP_DEG).total_cmp(&round(a.0, FIRMNESS_STEP_DEG)),
+            Decider::FineMargin,
+        ),
+    ];
+    steps
+        .into_iter()
+        .find(|(o, _)| o.is_ne())
+        .unwrap_or((Ordering::Equal, Decider::Tie))
+}
+
+/// The ranking order of two candidates given as `(margin_deg, quality)`: better first
+/// ([`decide`] without the reason).
 pub fn compare(a: (f64, Quality), b: (f64, Quality)) -> Ordering {
-    let step = |m: f64| (m / MARGIN_STEP_DEG).floor();
-    step(b.0)
-        .total_cmp(&step(a.0))
-        .then(b.1.firmness_deg.total_cmp(&a.1.firmness_deg))
-        .then(b.1.balance.total_cmp(&a.1.balance))
-        .then(b.0.total_cmp(&a.0))
+    decide(a, b).0
 }
 
 #[cfg(test)]
@@ -109,6 +159,20 @@ mod tests {
         assert_eq!(compare((10.0, q(1.0)), (5.0, q(50.0))), Ordering::Less);
         // Within one margin step, the firmer grasp ranks first.
         assert_eq!(compare((10.1, q(1.0)), (10.2, q(50.0))), Ordering::Greater);
+        assert_eq!(
+            decide((10.1, q(1.0)), (10.2, q(50.0))),
+            (Ordering::Greater, Decider::Firmness)
+        );
+        // Rounding noise decides nothing: mirror grasps tie.
+        assert_eq!(
+            decide((10.2, q(50.0)), (10.2 + 1e-12, q(50.0 - 1e-12))),
+            (Ordering::Equal, Decider::Tie)
+        );
+        assert_eq!(
+            decide((10.3, q(50.0)), (10.2, q(50.0))),
+            (Ordering::Less, Decider::FineMargin)
+        );
+        assert_eq!(decide((12.0, q(1.0)), (11.9, q(50.0))).1, Decider::Margin);
         let t = triangle();
         let sa = seek_avoidance(&t);
         assert!(quality(&t, &sa.seeks[0], t.alpha()).firmness_deg > 60.0);

@@ -312,3 +312,146 @@ pub fn query(
     }
     q
 }
+
+/// How much uncertainty a candidate's move tolerates ([`crate::plan::Candidate::tolerated`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ToleratedReport {
+    /// +- degrees in delta.
+    pub delta: f64,
+    /// +- degrees in phi (gripper and part orientation together).
+    pub phi: f64,
+}
+
+/// One ranked candidate of a plan in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CandidateReport {
+    /// Its grasp type: `squeeze-grasp`, `offset-grasp`, `offset-grasp-plane2` or `push-grasp`.
+    pub grasp_type: &'static str,
+    /// 1-based rank within its grasp type.
+    pub rank: usize,
+    /// 1-based rank across all grasp types.
+    pub overall_rank: usize,
+    /// The final grasp.
+    pub label: LabelReport,
+    /// Plane #1 orientation at the end, degrees.
+    pub final_phi: f64,
+    /// Area of the (guaranteed) region of moves reaching it, square degrees.
+    pub area_deg2: f64,
+    /// The chosen move's plane orientation, degrees in `[0, 360)`.
+    pub phi: f64,
+    /// The chosen move's direction, degrees.
+    pub delta: f64,
+    /// The move's margin, degrees (under uncertainty: beyond the given bounds).
+    pub margin_deg: f64,
+    /// Wedging slack of the grasp, degrees ([`crate::decision::Quality::firmness_deg`]).
+    pub firmness_deg: f64,
+    /// COF placement over the grasped edge ([`crate::decision::Quality::balance`]).
+    pub balance: f64,
+    /// Only under uncertainty: what the move tolerates, the given bounds plus the margin.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerated: Option<ToleratedReport>,
+}
+
+impl CandidateReport {
+    /// Describe candidate `c` of grasp type `grasp_type`; `u` when planned under uncertainty.
+    pub fn new(
+        part: &Part,
+        grasp_type: &'static str,
+        c: &crate::plan::Candidate,
+        u: Option<&crate::uncertainty::Uncertainty>,
+    ) -> CandidateReport {
+        CandidateReport {
+            grasp_type,
+            rank: c.rank,
+            overall_rank: c.overall_rank,
+            label: LabelReport::new(part, c.label),
+            final_phi: c.final_phi,
+            area_deg2: c.area_deg2,
+            phi: c.phi,
+            delta: c.delta,
+            margin_deg: c.margin_deg,
+            firmness_deg: c.quality.firmness_deg,
+            balance: c.quality.balance,
+            tolerated: u.map(|u| {
+                let [delta, phi] = c.tolerated(u);
+                ToleratedReport { delta, phi }
+            }),
+        }
+    }
+}
+
+/// The recommended candidate and why.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RecommendationReport {
+    /// The candidate (its `overall_rank` is 1).
+    #[serde(flatten)]
+    pub candidate: CandidateReport,
+    /// Why it ranks first, in words.
+    pub why: String,
+}
+
+/// A plan in JSON (`"kind": "plan"`): the ranking of every grasp type's candidates and the
+/// recommendation. The diagrams are separate documents ([`DiagramReport`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct PlanReport {
+    /// Schema tag, [`SCHEMA`].
+    pub schema: &'static str,
+    /// Always `plan`.
+    pub kind: &'static str,
+    /// The renumbered part.
+    pub part: PartReport,
+    /// The untouchable edges the plan avoids (`FEATURE` edges), possibly none.
+    pub avoided_edges: Vec<FeatureRef>,
+    /// Grasp types in the order planned, with how many candidates each has.
+    pub grasp_types: Vec<GraspTypeCount>,
+    /// Every candidate of every grasp type, best first.
+    pub ranking: Vec<CandidateReport>,
+    /// The first of `ranking` with the reason; `null` when there is no candidate.
+    pub recommended: Option<RecommendationReport>,
+}
+
+/// A grasp type of a plan and its number of candidates.
+#[derive(Clone, Debug, Serialize)]
+pub struct GraspTypeCount {
+    /// Diagram kind name.
+    pub kind: &'static str,
+    /// Number of reachable final grasps (0: no guaranteed move).
+    pub candidates: usize,
+}
+
+impl PlanReport {
+    /// Describe plan `p` of `part`; `u` when it was planned under (non-exact) uncertainty.
+    pub fn new(
+        part: &Part,
+        p: &crate::plan::Plan,
+        u: Option<&crate::uncertainty::Uncertainty>,
+    ) -> PlanReport {
+        PlanReport {
+            schema: SCHEMA,
+            kind: "plan",
+            part: PartReport::new(part),
+            avoided_edges: p
+                .avoided
+                .iter()
+                .map(|&k| FeatureRef::edge_of(part, k))
+                .collect(),
+            grasp_types: p
+                .grasp_types
+                .iter()
+                .map(|g| GraspTypeCount {
+                    kind: g.kind,
+                    candidates: g.candidates.len(),
+                })
+                .collect(),
+            ranking: p
+                .ranked()
+                .into_iter()
+                .map(|(kind, c)| CandidateReport::new(part, kind, c, u))
+                .collect(),
+            recommended: p.recommended.as_ref().map(|r| RecommendationReport {
+                candidate: CandidateReport::new(part, r.kind, &r.candidate, u),
+                why: r.why.clone(),
+            }),
+        }
+    }
+}
