@@ -289,9 +289,21 @@ fn compute(kind: DiagramKindArg, part: &Part) -> Diagram {
 /// A diagram's JSON document: the report, plus the uncertainty it is guaranteed under when
 /// that is not exact.
 #[derive(Serialize)]
-struct DiagramDoc {
+struct DiagramDoc<'a> {
     #[serde(flatten)]
     report: DiagramReport,
+    /// The untouchable edges the diagram avoids (`plan --avoid-edge`); absent when none.
+    #[serde(skip_serializing_if = "<[FeatureRef]>::is_empty")]
+    avoided_edges: &'a [FeatureRef],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncertainty: Option<Uncertainty>,
+}
+
+/// The plan's JSON document, plus the uncertainty it was planned under when that is not exact.
+#[derive(Serialize)]
+struct PlanDoc {
+    #[serde(flatten)]
+    report: report::PlanReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
 }
@@ -315,7 +327,12 @@ struct Guaranteed<'a> {
 
 /// The SVG and JSON documents of a diagram; `g` when it is the guaranteed diagram under a
 /// non-exact uncertainty.
-fn documents(part: &Part, diagram: &Diagram, g: Option<&Guaranteed>) -> Result<(String, String)> {
+fn documents(
+    part: &Part,
+    diagram: &Diagram,
+    g: Option<&Guaranteed>,
+    avoided_edges: &[FeatureRef],
+) -> Result<(String, String)> {
     let svg = match g {
         None => suregrasp_render::diagram_svg(part, diagram),
         Some(g) => suregrasp_render::guaranteed_svg_with_caption(
@@ -328,6 +345,7 @@ fn documents(part: &Part, diagram: &Diagram, g: Option<&Guaranteed>) -> Result<(
     };
     let doc = DiagramDoc {
         report: DiagramReport::new(part, diagram),
+        avoided_edges,
         uncertainty: g.map(|g| *g.u),
     };
     let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the diagram")?;
@@ -384,7 +402,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     } else {
         None
     };
-    let (svg, json) = documents(&part, &diagram, g.as_ref())?;
+    let (svg, json) = documents(&part, &diagram, g.as_ref(), &[])?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push((p.clone(), svg));
@@ -530,6 +548,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             let files = Files {
                 stem: format!("{}-figure3", part.name()),
                 kinds: Some(&[DiagramKind::SqueezeGrasp]),
+                ..Files::all(part.name())
             };
             let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
             failed += f;
@@ -545,13 +564,57 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
 }
 
 /// `suregrasp plan PART [--out DIR] [--mu X | --mu-min A --mu-max B] [--u-phi D] [--u-ori D]
-/// [--u-delta D]`.
+/// [--u-delta D] [--avoid-edge K]... [--json FILE]`.
 pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
+    // The edge numbers' syntax is checked before the part file is read; their range after.
+    let asked = a
+        .avoid_edge
+        .iter()
+        .map(|k| parse_edge(k))
+        .collect::<Result<Vec<usize>>>()?;
+    if let Some(j) = &a.json {
+        if same_file(j, &a.part) {
+            return Err(bad(format!(
+                "--json {}: that is the part file; refusing to overwrite it",
+                j.display()
+            )));
+        }
+    }
     let (part, u) = load(&a.part, &a.u)?;
+    let mut avoid = Vec::new();
+    for (k, text) in asked.iter().zip(&a.avoid_edge) {
+        if *k > part.len() {
+            return Err(bad(format!(
+                "--avoid-edge {text}: {} has no edge e{k}: its edges are e1 to e{} (numbered as in the outputs: e1 the longest, counter-clockwise)",
+                a.part.display(),
+                part.len()
+            )));
+        }
+        avoid.push(k - 1);
+    }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
-    let (failed, total) = plan_part(&part, &u, &a.out, &Files::all(part.name()), out)?;
+    let files = Files {
+        avoid,
+        json: a.json.clone(),
+        ..Files::all(part.name())
+    };
+    let (failed, total) = plan_part(&part, &u, &a.out, &files, out)?;
     finish(failed, total)
+}
+
+/// An `--avoid-edge` value: a 1-based edge number, `K` or `eK`.
+fn parse_edge(text: &str) -> Result<usize> {
+    let digits = text
+        .strip_prefix('e')
+        .or_else(|| text.strip_prefix('E'))
+        .unwrap_or(text);
+    match digits.parse::<usize>() {
+        Ok(k) if k >= 1 => Ok(k),
+        _ => Err(bad(format!(
+            "--avoid-edge {text}: expected an edge number K >= 1 (the paper's e1..en, as the outputs name edges; `2` or `e2`)"
+        ))),
+    }
 }
 
 /// The 1-based, input-indexed text of a label, e.g. `(e1,V3) [e1 = input 0-1, V3 = input 2]`.
@@ -575,11 +638,16 @@ fn label_text(part: &Part, label: Label) -> String {
     }
 }
 
-/// Which diagrams `plan_part` writes, and how it names them (`STEM-KIND.svg`, `.json`).
+/// Which diagrams `plan_part` writes, and how it names them (`STEM-KIND.svg`, `.json`); the
+/// untouchable edges it plans with, and where the plan's own JSON goes, if anywhere.
 struct Files {
     stem: String,
     /// `None`: all six.
     kinds: Option<&'static [DiagramKind]>,
+    /// Untouchable edges, 0-based.
+    avoid: Vec<usize>,
+    /// The plan document (`--json`).
+    json: Option<PathBuf>,
 }
 
 impl Files {
@@ -587,12 +655,14 @@ impl Files {
         Files {
             stem: stem.to_string(),
             kinds: None,
+            avoid: Vec::new(),
+            json: None,
         }
     }
 }
 
-/// Write the diagrams of `part` under `u` named by `files` into `dir` and print the plan.
-/// Returns (failed, total) files.
+/// Write the diagrams of `part` under `u` named by `files` into `dir` (and the plan document
+/// if asked) and print the plan. Returns (failed, total) files.
 fn plan_part(
     part: &Part,
     u: &Uncertainty,
@@ -601,14 +671,24 @@ fn plan_part(
     out: &mut Out,
 ) -> Result<(usize, usize)> {
     let uncertain = uncertain(part, u);
+    // Edge indices were checked against this part by the caller; a failure here is a bug.
+    let plan_under = |part: &Part, u: &Uncertainty| {
+        planner::plan_with(part, u, &files.avoid).map_err(|e| anyhow!("{e}"))
+    };
     let (p, nominal) = if uncertain {
+        let nominal = nominal_part(part, u);
         (
-            planner::plan_with_uncertainty(part, u),
-            Some(planner::plan(&nominal_part(part, u)).diagrams),
+            plan_under(part, u)?,
+            Some(plan_under(&nominal, &Uncertainty::exact(nominal.mu()))?.diagrams),
         )
     } else {
-        (planner::plan(part), None)
+        (plan_under(part, u)?, None)
     };
+    let avoided: Vec<FeatureRef> = p
+        .avoided
+        .iter()
+        .map(|&k| FeatureRef::edge_of(part, k))
+        .collect();
     let (mut failed, mut total) = (0, 0);
     for (i, d) in p.diagrams.iter().enumerate() {
         if files.kinds.is_some_and(|k| !k.contains(&d.kind)) {
@@ -624,7 +704,7 @@ fn plan_part(
                 .and_then(|g| g.candidates.first())
                 .map(|c| [c.delta, c.phi]),
         });
-        let (svg, json) = documents(part, d, g.as_ref())?;
+        let (svg, json) = documents(part, d, g.as_ref(), &avoided)?;
         let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             total += 1;
@@ -635,6 +715,22 @@ fn plan_part(
                     eprintln!("error: {err:#}");
                     failed += 1;
                 }
+            }
+        }
+    }
+    if let Some(path) = &files.json {
+        let doc = PlanDoc {
+            report: report::PlanReport::new(part, &p, uncertain.then_some(u)),
+            uncertainty: uncertain.then_some(*u),
+        };
+        let mut text = serde_json::to_string_pretty(&doc).context("cannot serialize the plan")?;
+        text.push('\n');
+        total += 1;
+        match write_all(&[(path.clone(), text)]) {
+            Ok(()) => out.line(&format!("wrote {}", path.display()))?,
+            Err(err) => {
+                eprintln!("error: {err:#}");
+                failed += 1;
             }
         }
     }
@@ -658,6 +754,13 @@ fn plan_part(
             part.alpha()
         ))?;
     }
+    if !p.avoided.is_empty() {
+        out.line(&format!(
+            "  untouchable: {}; no move below lies a finger flat on {} while pushing, squeezing or in the final grasp",
+            edges_text(part, &p.avoided),
+            if p.avoided.len() == 1 { "it" } else { "them" }
+        ))?;
+    }
     for g in &p.grasp_types {
         if g.candidates.is_empty() {
             out.line(&format!("  {}: no guaranteed move", g.kind))?;
@@ -672,7 +775,76 @@ fn plan_part(
             out.line(&candidate_line(part, c, uncertain.then_some(u)))?;
         }
     }
+    for line in ranking_lines(part, &p, uncertain) {
+        out.line(&line)?;
+    }
     Ok((failed, total))
+}
+
+/// Edges as `e1 (input 0-1), e3 (input 2-0)`.
+fn edges_text(part: &Part, edges: &[usize]) -> String {
+    edges
+        .iter()
+        .map(|&k| {
+            let [i, j] = part.edge_input(k);
+            format!("e{} (input {i}-{j})", Part::edge_label(k))
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The ranking table across grasp types and the recommendation, with the rule in words.
+fn ranking_lines(part: &Part, p: &planner::Plan, uncertain: bool) -> Vec<String> {
+    let ranked = p.ranked();
+    let Some(best) = &p.recommended else {
+        return vec![if p.avoided.is_empty() {
+            "  recommended: none (no grasp type has a guaranteed move)".to_string()
+        } else {
+            format!(
+                "  recommended: none (no grasp type has a guaranteed move avoiding {})",
+                edges_text(part, &p.avoided)
+            )
+        }];
+    };
+    let margin = if uncertain {
+        "margin beyond the given uncertainty"
+    } else {
+        "margin"
+    };
+    let mut lines = vec![format!(
+        "  ranking, every grasp type: by {margin} (equal within one {} deg step), then firmness (wedging slack, 90 + alpha - max(lambda, rho), deg), then balance (COF over the grasped edge: 1 centred, 0 over an end)",
+        suregrasp_core::decision::MARGIN_STEP_DEG
+    )];
+    let labels: Vec<String> = ranked
+        .iter()
+        .map(|(_, c)| label_text(part, c.label))
+        .collect();
+    let lw = labels.iter().map(String::len).max().unwrap_or(0).max(11);
+    let kw = ranked
+        .iter()
+        .map(|(k, _)| k.len())
+        .max()
+        .unwrap_or(0)
+        .max(10);
+    lines.push(format!(
+        "    {:>4}  {:kw$}  {:lw$}  {:>7}  {:>7}  {:>7}  {:>8}  {:>7}",
+        "rank", "grasp type", "final grasp", "phi", "delta", "margin", "firmness", "balance"
+    ));
+    for ((kind, c), label) in ranked.iter().zip(&labels) {
+        lines.push(format!(
+            "    {:>4}  {kind:kw$}  {label:lw$}  {:>7.2}  {:>7.2}  {:>7.2}  {:>8.2}  {:>7.3}",
+            c.overall_rank, c.phi, c.delta, c.margin_deg, c.quality.firmness_deg, c.quality.balance
+        ));
+    }
+    lines.push(format!(
+        "  recommended: {} {}: move phi {:.2} delta {:.2}",
+        best.kind,
+        label_text(part, best.candidate.label),
+        best.candidate.phi,
+        best.candidate.delta
+    ));
+    lines.push(format!("    why: {}", best.why));
+    lines
 }
 
 /// One candidate of the plan; under uncertainty with what the move tolerates.

@@ -173,6 +173,15 @@ pub struct PlanArgs {
     pub out: PathBuf,
     #[command(flatten)]
     pub u: UncertaintyArgs,
+    /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
+    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
+    /// `e2`, as the outputs name edges); repeat the flag for several edges.
+    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    pub avoid_edge: Vec<String>,
+    /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,
+    /// "kind": "plan") to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
 }
 
 #[derive(Args, Debug)]

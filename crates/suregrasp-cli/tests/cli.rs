@@ -840,3 +840,261 @@ fn help_and_version_exit_zero() {
     let r = run(&["diagram", "--help"]);
     assert!(r.stdout.contains("push-stability"));
 }
+
+// ----- plan: the final decision (ranking, untouchable edges) --------------------------------
+
+/// The ranking table rows of a plan's stdout: (rank, grasp type, the rest of the row).
+fn ranking_rows(stdout: &str) -> Vec<(usize, String, String)> {
+    stdout
+        .lines()
+        .skip_while(|l| !l.starts_with("  ranking, every grasp type:"))
+        .skip(2)
+        .take_while(|l| !l.starts_with("  recommended:"))
+        .map(|l| {
+            let mut w = l.split_whitespace();
+            let rank = w.next().unwrap().parse().unwrap();
+            let kind = w.next().unwrap().to_string();
+            (rank, kind, w.collect::<Vec<_>>().join(" "))
+        })
+        .collect()
+}
+
+#[test]
+fn plan_ranks_every_candidate_and_explains_the_ranking() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let r = run(&["plan", &tri, "--out", s(dir.path())]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stdout.contains(
+            "  ranking, every grasp type: by margin (equal within one 0.5 deg step), then firmness"
+        ),
+        "{}",
+        r.stdout
+    );
+    let header = r
+        .stdout
+        .lines()
+        .find(|l| l.trim_start().starts_with("rank  grasp type"))
+        .expect("a table header");
+    for col in [
+        "final grasp",
+        "phi",
+        "delta",
+        "margin",
+        "firmness",
+        "balance",
+    ] {
+        assert!(header.contains(col), "{header}");
+    }
+    let rows = ranking_rows(&r.stdout);
+    // Two grasps (e1 against V3, both ways round) in each of the four grasp types.
+    assert_eq!(rows.len(), 8, "{}", r.stdout);
+    for (i, (rank, _, rest)) in rows.iter().enumerate() {
+        assert_eq!(*rank, i + 1);
+        assert!(
+            rest.contains("[e1 = input 0-1, V3 = input 2]")
+                || rest.contains("[V3 = input 2, e1 = input 0-1]"),
+            "{rest}"
+        );
+    }
+    // The push-grasp onto e1 may start anywhere in delta: margin 90, first.
+    assert_eq!(rows[0].1, "push-grasp");
+    assert!(r.stdout.contains(
+        "  recommended: push-grasp (V3,e1) [V3 = input 2, e1 = input 0-1]: move phi 173.36 delta 90.00"
+    ), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("    why: largest margin: 90.00 deg, against 75.96 deg for the next, offset-grasp (V3,e1)"),
+        "{}",
+        r.stdout
+    );
+    // No untouchable line without --avoid-edge, and no plan file without --json.
+    assert!(!r.stdout.contains("untouchable"));
+    assert_eq!(listing(dir.path()).len(), 12);
+}
+
+#[test]
+fn plan_avoids_edges_named_like_the_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    // e1 holds every grasp of the triangle: nothing is left.
+    let r = run(&["plan", &tri, "--out", s(dir.path()), "--avoid-edge", "1"]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stdout
+            .contains("  untouchable: e1 (input 0-1); no move below lies a finger flat on it"),
+        "{}",
+        r.stdout
+    );
+    for kind in [
+        "squeeze-grasp",
+        "offset-grasp",
+        "offset-grasp-plane2",
+        "push-grasp",
+    ] {
+        assert!(
+            r.stdout.contains(&format!("  {kind}: no guaranteed move")),
+            "{}",
+            r.stdout
+        );
+    }
+    assert!(r.stdout.contains(
+        "  recommended: none (no grasp type has a guaranteed move avoiding e1 (input 0-1))"
+    ));
+    // `2` and `e2` name the same edge; the JSON plan lists it and no candidate holds it.
+    let json = dir.path().join("plan.json");
+    let a = run(&["plan", &tri, "--out", s(dir.path()), "--avoid-edge", "2"]);
+    let b = run(&[
+        "plan",
+        &tri,
+        "--out",
+        s(dir.path()),
+        "--avoid-edge",
+        "e2",
+        "--json",
+        s(&json),
+    ]);
+    assert_eq!(b.code, 0, "{}", b.stderr);
+    assert_eq!(
+        a.stdout,
+        b.stdout.replace(&format!("wrote {}\n", json.display()), "")
+    );
+    assert!(b.stdout.contains(&format!("wrote {}", json.display())));
+    let p: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(p["schema"], "suregrasp/1");
+    assert_eq!(p["kind"], "plan");
+    assert_eq!(
+        p["avoided_edges"],
+        serde_json::json!([{"edge": 2, "input": [1, 2]}])
+    );
+    assert_eq!(
+        p["grasp_types"][0],
+        serde_json::json!({"kind": "squeeze-grasp", "candidates": 2})
+    );
+    let ranking = p["ranking"].as_array().unwrap();
+    assert_eq!(ranking.len(), 8);
+    for (i, c) in ranking.iter().enumerate() {
+        assert_eq!(c["overall_rank"], i + 1);
+        for plane in ["plane1", "plane2"] {
+            assert_ne!(c["label"][plane]["edge"], 2, "{c}");
+        }
+        for f in [
+            "grasp_type",
+            "rank",
+            "final_phi",
+            "area_deg2",
+            "phi",
+            "delta",
+            "margin_deg",
+            "firmness_deg",
+            "balance",
+        ] {
+            assert!(!c[f].is_null(), "{f} in {c}");
+        }
+        assert!(c.get("tolerated").is_none());
+    }
+    let rec = &p["recommended"];
+    assert!(
+        rec["why"].as_str().unwrap().starts_with("largest margin"),
+        "{rec}"
+    );
+    let mut without_why = rec.clone();
+    without_why.as_object_mut().unwrap().remove("why");
+    assert_eq!(&without_why, &ranking[0]);
+    assert!(p.get("uncertainty").is_none());
+    // The diagrams written say what they avoid.
+    let d: Value = serde_json::from_str(
+        &fs::read_to_string(dir.path().join("triangle-push-stability.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        d["avoided_edges"],
+        serde_json::json!([{"edge": 2, "input": [1, 2]}])
+    );
+    // Several edges: repeat the flag.
+    let r = run(&[
+        "plan",
+        &tri,
+        "--out",
+        s(dir.path()),
+        "--avoid-edge",
+        "2",
+        "--avoid-edge",
+        "3",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(r.stdout.contains("  untouchable: e2 (input 1-2), e3 (input 2-0); no move below lies a finger flat on them"), "{}", r.stdout);
+}
+
+#[test]
+fn plan_json_under_uncertainty_says_what_each_move_tolerates() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let json = dir.path().join("plan.json");
+    let r = run(&[
+        "plan",
+        &tri,
+        "--out",
+        s(dir.path()),
+        "--mu-min",
+        "0.15",
+        "--mu-max",
+        "0.35",
+        "--u-phi",
+        "5",
+        "--u-ori",
+        "10",
+        "--u-delta",
+        "5",
+        "--avoid-edge",
+        "3",
+        "--json",
+        s(&json),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(
+        r.stdout.contains("by margin beyond the given uncertainty"),
+        "{}",
+        r.stdout
+    );
+    let p: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(p["uncertainty"]["ori"], 10.0);
+    let c = &p["ranking"][0];
+    let m = c["margin_deg"].as_f64().unwrap();
+    assert_eq!(c["tolerated"]["delta"].as_f64().unwrap(), 5.0 + m);
+    assert_eq!(c["tolerated"]["phi"].as_f64().unwrap(), 15.0 + m);
+}
+
+#[test]
+fn bad_avoid_edge_names_the_flag_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let out = dir.path().join("out");
+    for (k, expect) in [
+        ("4", "error: --avoid-edge 4: "),
+        ("0", "error: --avoid-edge 0: expected an edge number K >= 1"),
+        (
+            "-1",
+            "error: --avoid-edge -1: expected an edge number K >= 1",
+        ),
+        ("x", "error: --avoid-edge x: expected an edge number K >= 1"),
+    ] {
+        let r = run(&["plan", &tri, "--out", s(&out), "--avoid-edge", k]);
+        assert_eq!(r.code, 2, "{k}: {}", r.stderr);
+        assert!(r.stderr.starts_with(expect), "{k}: {}", r.stderr);
+        assert!(!out.exists(), "{k}: nothing written");
+    }
+    let r = run(&["plan", &tri, "--out", s(&out), "--avoid-edge", "4"]);
+    assert!(
+        r.stderr.contains("has no edge e4: its edges are e1 to e3"),
+        "{}",
+        r.stderr
+    );
+    // --json may not overwrite the part file.
+    let part = dir.path().join("tri.json");
+    fs::copy(&tri, &part).unwrap();
+    let r = run(&["plan", s(&part), "--out", s(&out), "--json", s(&part)]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(r.stderr.contains("--json"), "{}", r.stderr);
+    assert!(!out.exists());
+}
