@@ -1,5 +1,7 @@
 //! `suregrasp simulate`: run one move in the physics simulation (suregrasp-sim) and print what
-//! happened, in the shape of a `query` answer, with the trajectory summary.
+//! happened, in the shape of a `query` answer, with the trajectory summary. The prediction is
+//! the `query` answer for the same motion (`squeeze` is located in the squeeze-grasp diagram,
+//! `offset` in offset-grasp, `offset2` in offset-grasp-plane2, `push-grasp` in push-grasp).
 
 use crate::commands::{bad, check_angle, check_mu, load_part, same_file};
 use crate::output::{write_all, Out};
@@ -10,10 +12,10 @@ use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
+use suregrasp_core::diagram::{Diagram, DiagramKind, Location};
 use suregrasp_core::part::Part;
-use suregrasp_core::push::push_stability;
-use suregrasp_core::report::{query_push, FeatureRef, QueryReport};
-use suregrasp_sim::validate::agrees;
+use suregrasp_core::report::{query, FeatureRef, QueryReport};
+use suregrasp_sim::validate::{agrees, diagrams, outcome_name};
 use suregrasp_sim::{End, Friction, MoveResult, Settings, SimError, Touch, Trajectory};
 
 /// Table friction used when `--table-mu` is not given.
@@ -23,7 +25,8 @@ pub const DEFAULT_TABLE_MU: f64 = 0.3;
 pub struct SimulateArgs {
     /// The part file (JSON).
     pub part: PathBuf,
-    /// The motion (only `push` can be simulated so far).
+    /// The motion: `push` (one finger), `squeeze` (both at once), `offset` (finger 1 first),
+    /// `offset2` (finger 2 first), `push-grasp` (finger 1 pushes until settled, then squeeze).
     #[arg(long, value_enum)]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
@@ -38,10 +41,11 @@ pub struct SimulateArgs {
     /// Table-part friction coefficient (default 0.3; the analysis says it does not matter).
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub table_mu: Option<f64>,
-    /// Two-finger motions: how much later the second finger starts, in mm of finger travel.
+    /// `offset`, `offset2`: how far the first finger pushes (mm of normal travel after first
+    /// contact) before the second closes; default 0.
     #[arg(long, value_name = "MM", allow_negative_numbers = true)]
     pub delay: Option<f64>,
-    /// Write snapshots of the part and finger over the motion as SVG to FILE.
+    /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
 }
@@ -89,8 +93,22 @@ struct SimOutcome {
     final_phi: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     plane1: Option<FeatureRef>,
+    /// Two-finger motions: what touches finger 2.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    plane2: Option<FeatureRef>,
     #[serde(skip_serializing_if = "Option::is_none")]
     edge_error_deg: Option<f64>,
+}
+
+/// The diagram a motion's prediction comes from (as `query` picks it).
+pub fn predicting_diagram(m: suregrasp_sim::Motion) -> DiagramKind {
+    match m {
+        suregrasp_sim::Motion::Push => DiagramKind::PushStability,
+        suregrasp_sim::Motion::Squeeze => DiagramKind::SqueezeGrasp,
+        suregrasp_sim::Motion::Offset => DiagramKind::OffsetGrasp,
+        suregrasp_sim::Motion::Offset2 => DiagramKind::OffsetGraspPlane2,
+        suregrasp_sim::Motion::PushGrasp => DiagramKind::PushGrasp,
+    }
 }
 
 #[derive(Serialize)]
@@ -98,9 +116,12 @@ struct SimReport<'a> {
     motion: &'static str,
     phi: f64,
     delta: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    delay_mm: Option<f64>,
     mu: f64,
     table_mu: f64,
     state: &'static str,
+    simulated: String,
     rolls: bool,
     outcome: SimOutcome,
     prediction: QueryReport,
@@ -116,18 +137,20 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     let mu = check_mu(a.mu)?;
     let table_mu = check_coefficient("--table-mu", a.table_mu)?.unwrap_or(DEFAULT_TABLE_MU);
     let motion = sim_motion(a.motion);
-    if motion != suregrasp_sim::Motion::Push {
-        return Err(sim_error(SimError::NotAvailable(motion)));
-    }
-    if a.delay.is_some() {
+    let push = motion == suregrasp_sim::Motion::Push;
+    if push && a.delay.is_some() {
         return Err(bad(
-            "--delay applies only to two-finger motions (squeeze, offset, offset2, push-grasp)"
-                .into(),
+            "--delay applies only to two-finger motions (offset, offset2)".into(),
         ));
     }
     if !(delta > 0.0 && delta < 180.0) {
         return Err(bad(format!(
-            "--delta: a push moves into the part, so 0 < delta < 180; got {delta}"
+            "--delta: {} into the part, so 0 < delta < 180; got {delta}",
+            if push {
+                "a push moves"
+            } else {
+                "the fingers move"
+            }
         )));
     }
     if let Some(p) = &a.svg {
@@ -147,7 +170,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
             motion,
             phi,
             delta,
-            delay: None,
+            delay: a.delay,
         },
         Friction {
             finger_mu: part.mu(),
@@ -157,23 +180,35 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     )
     .map_err(sim_error)?;
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let diagram = push_stability(&part);
-    let prediction = query_push(&part, &diagram, phi, delta);
-    let label = match suregrasp_core::diagram::Diagram::locate(&diagram, delta, phi) {
-        suregrasp_core::diagram::Location::Inside(i) => Some(diagram.regions[i].label),
+    let kind = predicting_diagram(motion);
+    let diagram: Diagram = diagrams(&part)
+        .into_iter()
+        .find(|d| d.kind == kind)
+        .expect("every kind is computed");
+    let prediction = query(&part, &diagram, motion.name(), phi, delta);
+    let label = match diagram.locate(delta, phi) {
+        Location::Inside(i) => Some(diagram.regions[i].label),
         _ => None,
     };
     let report = SimReport {
         motion: motion.name(),
         phi,
         delta,
+        delay_mm: match motion {
+            suregrasp_sim::Motion::Offset | suregrasp_sim::Motion::Offset2 => {
+                Some(a.delay.unwrap_or(0.0))
+            }
+            _ => None,
+        },
         mu: part.mu(),
         table_mu,
         state: r.end.name(),
+        simulated: outcome_name(&r),
         rolls: r.end == End::Rolling,
         outcome: SimOutcome {
             final_phi: r.final_phi,
             plane1: r.fingers.first().and_then(|t| touch_ref(&part, t)),
+            plane2: r.fingers.get(1).and_then(|t| touch_ref(&part, t)),
             edge_error_deg: r.edge_error_deg,
         },
         prediction,
@@ -183,7 +218,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     };
     let line = serde_json::to_string(&report).context("cannot serialize the result")?;
     if let Some(p) = &a.svg {
-        write_all(&[(p.clone(), snapshots_svg(&part, &r, phi, delta))])?;
+        write_all(&[(p.clone(), snapshots_svg(&part, &r, motion, phi, delta))])?;
     }
     out.line(&line)?;
     Ok(ExitCode::SUCCESS)
@@ -196,9 +231,16 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// Snapshots of the part (outlines, COF) and the finger's face over the move, in the table
-/// frame (millimetres, y up), the last one bold.
-pub fn snapshots_svg(part: &Part, r: &MoveResult, phi: f64, delta: f64) -> String {
+/// Snapshots of the part (outlines, COF) and the fingers' faces over the move, in the table
+/// frame (millimetres, y up), the last one bold: finger 1 under the part, finger 2 (two-finger
+/// motions, once it is there) over it.
+pub fn snapshots_svg(
+    part: &Part,
+    r: &MoveResult,
+    motion: suregrasp_sim::Motion,
+    phi: f64,
+    delta: f64,
+) -> String {
     let scale = r.trajectory.scale_m_per_unit * 1000.0; // mm per part unit
     let local: Vec<[f64; 2]> = part
         .vertices()
@@ -217,8 +259,8 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, phi: f64, delta: f64) -> Strin
         v
     };
     let mm = |p: [f64; 2]| [p[0] * 1000.0, p[1] * 1000.0];
-    // (outline, COF, finger face point) per snapshot, millimetres.
-    type Frame = (Vec<[f64; 2]>, [f64; 2], [f64; 2]);
+    // (outline, COF, finger face points) per snapshot, millimetres.
+    type Frame = (Vec<[f64; 2]>, [f64; 2], [Option<[f64; 2]>; 2]);
     let poses: Vec<Frame> = picks
         .iter()
         .map(|&i| {
@@ -229,12 +271,13 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, phi: f64, delta: f64) -> Strin
                 yaw: s.part.yaw,
             };
             let pts = local.iter().map(|&p| pose.apply(p)).collect();
-            (pts, pose.apply(cof), mm(s.finger_faces[0]))
+            let face = |k: usize| s.finger_faces.get(k).copied().flatten().map(mm);
+            (pts, pose.apply(cof), [face(0), face(1)])
         })
         .collect();
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
     for (pts, _, f) in &poses {
-        for p in pts.iter().chain(std::iter::once(f)) {
+        for p in pts.iter().chain(f.iter().flatten()) {
             x0 = x0.min(p[0]);
             y0 = y0.min(p[1]);
             x1 = x1.max(p[0]);
@@ -244,18 +287,29 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, phi: f64, delta: f64) -> Strin
     let pad = 15.0;
     let (x0, y0, x1, y1) = (x0 - pad, y0 - pad - 6.0, x1 + pad, y1 + pad);
     let (w, h) = (x1 - x0, y1 - y0);
-    let title = format!(
-        "{}: push, phi {:.2}, delta {:.2}: {} {}",
-        part.name(),
-        phi,
-        delta,
-        r.end.name(),
-        match r.fingers.first() {
-            Some(Touch::Edge { edge }) => format!("on e{}", edge + 1),
-            Some(Touch::Vertex { vertex }) => format!("on V{}", vertex + 1),
-            _ => String::new(),
-        }
-    );
+    let title = if r.fingers.len() == 2 {
+        format!(
+            "{}: {}, phi {:.2}, delta {:.2}: {}",
+            part.name(),
+            motion.name(),
+            phi,
+            delta,
+            outcome_name(r)
+        )
+    } else {
+        format!(
+            "{}: push, phi {:.2}, delta {:.2}: {} {}",
+            part.name(),
+            phi,
+            delta,
+            r.end.name(),
+            match r.fingers.first() {
+                Some(Touch::Edge { edge }) => format!("on e{}", edge + 1),
+                Some(Touch::Vertex { vertex }) => format!("on V{}", vertex + 1),
+                _ => String::new(),
+            }
+        )
+    };
     let px = 900.0_f64.min(6.0 * w).max(300.0);
     let py = px * h / w + 30.0;
     let mut s = format!(
@@ -302,20 +356,25 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, phi: f64, delta: f64) -> Strin
             -c[1],
             2.0 * sw
         ));
-        // The finger: its face along +x of the table frame, drawn as a 2 mm bar under the part.
+        // The fingers: faces along x of the table frame, drawn as 2 mm bars, finger 1 under
+        // the part (SVG y is minus table y), finger 2 over it.
         let (lo, hi) = pts
             .iter()
             .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[0]), b.max(p[0])));
-        s.push_str(&format!(
-            "<rect x=\"{:.3}\" y=\"{:.3}\" width=\"{:.3}\" height=\"2\" fill=\"#b33\" fill-opacity=\"{:.3}\"/>\n",
-            lo - 8.0,
-            -f[1],
-            hi - lo + 16.0,
-            if i == last { 0.9 } else { 0.15 + 0.5 * t }
-        ));
+        for (k, face) in f.iter().enumerate() {
+            let Some(face) = face else { continue };
+            let y = if k == 0 { -face[1] } else { -face[1] - 2.0 };
+            s.push_str(&format!(
+                "<rect x=\"{:.3}\" y=\"{y:.3}\" width=\"{:.3}\" height=\"2\" fill=\"{}\" fill-opacity=\"{:.3}\"/>\n",
+                lo - 8.0,
+                hi - lo + 16.0,
+                if k == 0 { "#b33" } else { "#2a7f3f" },
+                if i == last { 0.9 } else { 0.15 + 0.5 * t }
+            ));
+        }
     }
     // The push direction, from the first finger position.
-    if let Some((pts, _, f)) = poses.first() {
+    if let Some((pts, _, [Some(f), _])) = poses.first() {
         let lo = pts.iter().map(|p| p[0]).fold(f64::MAX, f64::min);
         let (sd, cd) = delta.to_radians().sin_cos();
         let (ax, ay) = (lo - 4.0, f[1] - 6.0);

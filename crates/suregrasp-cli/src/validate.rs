@@ -1,6 +1,8 @@
-//! `suregrasp validate`: sample moves across every diagram that can be simulated, simulate each
-//! one and compare with the prediction; print one set of tables per diagram (Markdown), and
-//! optionally the whole report as JSON.
+//! `suregrasp validate`: sample moves across every diagram (push-stability and the five
+//! squeezing diagrams), simulate each one as its diagram promises (a push; both fingers at once;
+//! a finger first after a drawn delay; push until settled then squeeze) and compare with the
+//! prediction; print one set of tables per diagram (Markdown), and optionally the whole report
+//! as JSON.
 
 use crate::commands::{bad, check_mu, load_part, same_file};
 use crate::output::{write_all, Out};
@@ -14,12 +16,11 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
-use suregrasp_core::diagram::DiagramKind;
 use suregrasp_core::part::Part;
-use suregrasp_core::push::push_stability;
 use suregrasp_core::report::{PartReport, SCHEMA};
 use suregrasp_sim::validate::{
-    run_trials, sample_moves, DiagramValidation, Stratum, DELTA_MIN, NEAR_DEG, TABLE_MU_RANGE,
+    diagrams, run_trials, sample_moves, DiagramValidation, Stratum, DELAY_MM, DELTA_MIN, NEAR_DEG,
+    TABLE_MU_RANGE,
 };
 use suregrasp_sim::Settings;
 
@@ -27,7 +28,7 @@ use suregrasp_sim::Settings;
 pub struct ValidateArgs {
     /// The part file (JSON).
     pub part: PathBuf,
-    /// Moves per diagram.
+    /// Moves per diagram (six diagrams).
     #[arg(long, value_name = "N", default_value_t = 100)]
     pub samples: usize,
     /// Seed of the move sampler: the same seed gives the same moves and the same report.
@@ -50,6 +51,9 @@ pub struct ValidateArgs {
 /// Wall-clock numbers of a run (not part of the reproducible report).
 #[derive(Clone, Debug, Serialize)]
 pub struct Timing {
+    /// The diagram (entries of `per_diagram` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub diagram: Option<&'static str>,
     /// Threads used.
     pub jobs: usize,
     /// Moves simulated.
@@ -64,6 +68,9 @@ pub struct Timing {
     pub per_move_max_ms: f64,
     /// Simulation steps per second of one thread.
     pub steps_per_s: f64,
+    /// The same numbers per diagram (whole run only; absent in a diagram's own entry).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub per_diagram: Vec<Timing>,
 }
 
 #[derive(Serialize)]
@@ -76,18 +83,17 @@ struct ValidationJson<'a> {
     table_mu: Option<f64>,
     settings: &'a Settings,
     diagrams: &'a [DiagramValidation],
+    /// Diagrams not validated (none since the squeeze simulation; kept for readers of the
+    /// earlier reports).
     not_validated: Vec<&'static str>,
     timing: Timing,
 }
 
-/// The diagrams that can be validated today, and those that cannot yet.
-const SQUEEZE_DIAGRAMS: [DiagramKind; 5] = [
-    DiagramKind::SeekAvoidance,
-    DiagramKind::OffsetGrasp,
-    DiagramKind::OffsetGraspPlane2,
-    DiagramKind::SqueezeGrasp,
-    DiagramKind::PushGrasp,
-];
+/// The seed of diagram `k`'s sampler: the push-stability diagram (k = 0) keeps the given one,
+/// so its moves are those of the reports made before the squeezing diagrams were validated.
+fn diagram_seed(seed: u64, k: usize) -> u64 {
+    seed.wrapping_add((k as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+}
 
 /// `suregrasp validate PART [--samples N] [--seed S] [--mu X] [--table-mu X] [--jobs N] [--json FILE]`.
 pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
@@ -114,11 +120,16 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
             .unwrap_or(1)
     });
     let settings = Settings::default();
-    let diagram = push_stability(&part);
-    let samples = sample_moves(&diagram, a.samples, a.seed, table_mu);
+    let all = diagrams(&part);
+    let samples: Vec<_> = all
+        .iter()
+        .enumerate()
+        .map(|(k, d)| sample_moves(d, a.samples, diagram_seed(a.seed, k), table_mu))
+        .collect();
+    let total: usize = samples.iter().map(|s| s.len()).sum();
 
     let bar = if std::io::stderr().is_terminal() {
-        ProgressBar::with_draw_target(Some(samples.len() as u64), ProgressDrawTarget::stderr())
+        ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr())
     } else {
         ProgressBar::hidden()
     };
@@ -128,25 +139,42 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
         )
         .expect("a valid template"),
     );
-    bar.set_prefix(format!("{} push-stability", part.name()));
-    let t0 = Instant::now();
-    let results = run_trials(&part, &samples, &settings, jobs, &|| bar.inc(1))
-        .map_err(crate::simulate::sim_error)?;
-    let wall = t0.elapsed();
+    let t_all = Instant::now();
+    let mut validation = Vec::new();
+    let mut timings = Vec::new();
+    let mut all_times = Vec::new();
+    let mut all_steps = 0;
+    for (d, s) in all.iter().zip(&samples) {
+        bar.set_prefix(format!("{} {}", part.name(), d.kind.name()));
+        let t0 = Instant::now();
+        let results = run_trials(&part, s, &settings, jobs, &|| bar.inc(1))
+            .map_err(crate::simulate::sim_error)?;
+        let wall = t0.elapsed();
+        let steps: usize = results.iter().map(|(t, _)| t.steps).sum();
+        let times: Vec<Duration> = results.iter().map(|(_, d)| *d).collect();
+        all_steps += steps;
+        all_times.extend(times.iter().copied());
+        timings.push(Timing {
+            diagram: Some(d.kind.name()),
+            ..timing(jobs, &times, wall, steps)
+        });
+        let trials = results.into_iter().map(|(t, _)| t).collect();
+        validation.push(DiagramValidation::new(d.kind.name(), trials));
+    }
+    let mut timing = timing(jobs, &all_times, t_all.elapsed(), all_steps);
     bar.finish_and_clear();
 
-    let steps: usize = results.iter().map(|(t, _)| t.steps).sum();
-    let times: Vec<Duration> = results.iter().map(|(_, d)| *d).collect();
-    let timing = timing(jobs, &times, wall, steps);
-    let trials = results.into_iter().map(|(t, _)| t).collect();
-    let validation = vec![DiagramValidation::new(
-        DiagramKind::PushStability.name(),
-        trials,
-    )];
-
-    for line in tables(&part, a, &validation[0], &timing) {
-        out.line(&line)?;
+    for (v, t) in validation.iter().zip(&timings) {
+        for line in tables(&part, a, v, t) {
+            out.line(&line)?;
+        }
+        out.line("")?;
     }
+    out.line(&format!(
+        "Total: {} moves in {:.1} s wall on {} thread(s); per move {:.0} ms mean, {:.0} ms max.",
+        timing.moves, timing.wall_s, timing.jobs, timing.per_move_mean_ms, timing.per_move_max_ms
+    ))?;
+    timing.per_diagram = timings;
     if let Some(p) = &a.json {
         let doc = ValidationJson {
             schema: SCHEMA,
@@ -157,7 +185,7 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
             table_mu,
             settings: &settings,
             diagrams: &validation,
-            not_validated: SQUEEZE_DIAGRAMS.iter().map(|k| k.name()).collect(),
+            not_validated: Vec::new(),
             timing,
         };
         let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the report")?;
@@ -174,6 +202,7 @@ fn timing(jobs: usize, times: &[Duration], wall: Duration, steps: usize) -> Timi
     let n = ms.len().max(1) as f64;
     let total_s: f64 = ms.iter().sum::<f64>() / 1e3;
     Timing {
+        diagram: None,
         jobs,
         moves: ms.len(),
         wall_s: wall.as_secs_f64(),
@@ -185,6 +214,7 @@ fn timing(jobs: usize, times: &[Duration], wall: Duration, steps: usize) -> Timi
         } else {
             0.0
         },
+        per_diagram: Vec::new(),
     }
 }
 
@@ -200,14 +230,20 @@ fn pct(a: usize, b: usize) -> String {
 fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> Vec<String> {
     let mut l = Vec::new();
     let count = |s: Stratum| v.trials.iter().filter(|t| t.sample.stratum == s).count();
+    let outside = count(Stratum::Outside);
     l.push(format!(
-        "## {}: {} ({} moves: {} deep, {} near, {} on boundaries; seed {})",
+        "## {}: {} ({} moves: {} deep, {} near, {} on boundaries{}; seed {})",
         part.name(),
         v.diagram,
         v.moves,
         count(Stratum::Deep),
         count(Stratum::Near),
         count(Stratum::Boundary),
+        if outside > 0 {
+            format!(", {outside} outside")
+        } else {
+            String::new()
+        },
         a.seed
     ));
     l.push(String::new());
@@ -248,7 +284,7 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
             })
             .collect();
         let name = if *p == "none" {
-            "none (on a boundary)"
+            "none (boundary or outside)"
         } else {
             p
         };
@@ -278,14 +314,19 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
             v.disagreements.len()
         ));
         l.push(String::new());
-        l.push("| margin | phi | delta | table mu | predicted | simulated | turned (deg) | push (mm) |".into());
-        l.push("|---:|---:|---:|---:|---|---|---:|---:|".into());
+        l.push("| margin | phi | delta | motion | delay (mm) | table mu | predicted | simulated | turned (deg) | push (mm) |".into());
+        l.push("|---:|---:|---:|---|---:|---:|---|---|---:|---:|".into());
         for d in &v.disagreements {
             l.push(format!(
-                "| {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {:.1} | {:.0} |",
+                "| {:.2} | {:.2} | {:.2} | {} | {} | {:.2} | {} | {} | {:.1} | {:.0} |",
                 d.sample.margin_deg,
                 d.sample.phi,
                 d.sample.delta,
+                d.sample.motion.name(),
+                d.sample
+                    .delay_mm
+                    .map(|x| format!("{x:.1}"))
+                    .unwrap_or_else(|| "-".into()),
                 d.sample.table_mu,
                 d.sample.predicted,
                 d.simulated,
@@ -296,7 +337,7 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
     }
     l.push(String::new());
     l.push(format!(
-        "Table mu: {}. Delta sampled in [{DELTA_MIN}, {}]. Not validated (no squeeze simulation yet): {}.",
+        "Table mu: {}. Delta sampled in [{DELTA_MIN}, {}].{}",
         match a.table_mu {
             Some(x) => format!("{x} for every move"),
             None => format!(
@@ -305,11 +346,22 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
             ),
         },
         180.0 - DELTA_MIN,
-        SQUEEZE_DIAGRAMS
-            .iter()
-            .map(|k| k.name())
-            .collect::<Vec<_>>()
-            .join(", ")
+        match v.diagram {
+            "push-stability" => String::new(),
+            "seek-avoidance" => " Both fingers close at once.".into(),
+            "push-grasp" => " Finger 1 pushes until settled, then finger 2 closes.".into(),
+            other => format!(
+                " {}; delay 0 (1/4), uniform in [0, {}) mm (1/2) or [{}, {}) mm (1/4).",
+                match other {
+                    "offset-grasp" => "Finger 1 first",
+                    "offset-grasp-plane2" => "Finger 2 first",
+                    _ => "Either finger first (2/5 each) or both at once (1/5)",
+                },
+                DELAY_MM[0],
+                DELAY_MM[0],
+                DELAY_MM[1]
+            ),
+        }
     ));
     l.push(format!(
         "Timing: {} moves in {:.1} s wall on {} thread(s); per move {:.0} ms mean, {:.0} ms median, {:.0} ms max; {:.0} steps/s per thread.",
@@ -321,6 +373,8 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
 fn order(name: &str) -> (u8, usize, &str) {
     if let Some(k) = name.strip_prefix('e').and_then(|k| k.parse::<usize>().ok()) {
         (0, k, name)
+    } else if name.starts_with('(') {
+        (0, usize::MAX, name)
     } else if name == "rolling" {
         (1, 0, name)
     } else {

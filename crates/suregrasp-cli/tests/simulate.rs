@@ -97,19 +97,83 @@ fn simulate_writes_snapshots_as_svg() {
 }
 
 #[test]
+fn simulate_squeezes_with_both_fingers_and_draws_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("squeeze.svg");
+    let tri = example("triangle");
+    // Squeezed 8 degrees off e1: the triangle's (e1,V3) grasp, predicted by squeeze-grasp.
+    let j = simulate(&[
+        &tri,
+        "--motion",
+        "squeeze",
+        "--phi",
+        "8",
+        "--delta",
+        "90",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert_eq!(j["motion"], "squeeze");
+    assert_eq!(j["state"], "stable");
+    assert_eq!(j["simulated"], "(e1,V3)");
+    assert_eq!(j["outcome"]["plane1"]["edge"], 1);
+    assert_eq!(j["outcome"]["plane2"]["vertex"], 3);
+    assert_eq!(j["prediction"]["motion"], "squeeze");
+    assert_eq!(j["prediction"]["outcome"]["plane2"]["vertex"], 3);
+    assert_eq!(j["agrees"], true);
+    assert!(j.get("delay_mm").is_none());
+    let sq = &j["trajectory"]["squeeze"];
+    assert!(sq["clamp_depth_m"].as_f64().unwrap() > 0.0);
+    assert!(sq["squeeze_rotation_deg"].as_f64().unwrap() < -5.0);
+    let text = fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("triangle: squeeze, phi 8.00, delta 90.00: (e1,V3)"));
+    // Both fingers drawn: finger 1 red, finger 2 green.
+    assert!(text.contains("#b33") && text.contains("#2a7f3f"));
+
+    // Finger 2 first, 5 mm of push, then the squeeze: the other side's grasp.
+    let j = simulate(&[
+        &tri, "--motion", "offset2", "--phi", "190", "--delta", "30", "--delay", "5",
+    ]);
+    assert_eq!(j["delay_mm"], 5.0);
+    assert_eq!(j["simulated"], "(V3,e1)");
+    assert_eq!(j["trajectory"]["squeeze"]["first_finger"], 2);
+    assert_eq!(j["prediction"]["motion"], "offset2");
+
+    // A square squeezed across its diagonal wedges; squeeze-grasp promises nothing there.
+    let sq = example("square");
+    let j = simulate(&[&sq, "--motion", "squeeze", "--phi", "40", "--delta", "90"]);
+    assert_eq!(j["state"], "wedged");
+    assert_eq!(j["simulated"], "wedged (V1,V3)");
+    assert_eq!(j["prediction"]["guaranteed"], false);
+    assert_eq!(j["agrees"], serde_json::Value::Null);
+}
+
+#[test]
 fn simulate_refuses_what_it_cannot_do() {
     let tri = example("triangle");
-    for m in ["squeeze", "offset", "offset2", "push-grasp"] {
+    for (m, msg) in [
+        ("squeeze", "--delay applies only to offset and offset2"),
+        ("push-grasp", "--delay applies only to offset and offset2"),
+    ] {
         let r = run(&[
             "simulate", &tri, "--motion", m, "--phi", "0", "--delta", "90", "--delay", "5",
         ]);
         assert_eq!(r.code, 2, "{m}");
-        assert_eq!(
-            r.stderr.trim(),
-            format!("error: --motion {m}: not simulated yet: only pushes run in the physics check so far")
-        );
+        assert!(r.stderr.contains(msg), "{m}: {}", r.stderr);
         assert!(r.stdout.is_empty());
     }
+    for (m, d) in [("offset", "-1"), ("offset2", "nan"), ("offset", "1e9")] {
+        let r = run(&[
+            "simulate", &tri, "--motion", m, "--phi", "0", "--delta", "90", "--delay", d,
+        ]);
+        assert_eq!(r.code, 2, "{m} {d}");
+        assert!(r.stderr.contains("error: --delay: "), "{}", r.stderr);
+    }
+    let r = run(&[
+        "simulate", &tri, "--motion", "offset", "--phi", "0", "--delta", "180",
+    ]);
+    assert_eq!(r.code, 2);
+    assert!(r.stderr.contains("--delta: the fingers move into the part"));
     let cases: &[(&[&str], &str)] = &[
         (&["--delta", "0"], "--delta: a push moves into the part"),
         (&["--delta", "180"], "--delta: a push moves into the part"),
@@ -175,6 +239,23 @@ fn validate_prints_tables_and_the_same_seed_gives_the_same_report() {
         assert!(r.stdout.contains(
             "## triangle: push-stability (10 moves: 6 deep, 3 near, 1 on boundaries; seed 11)"
         ));
+        // Every squeezing diagram too, with outside moves where it leaves some uncovered.
+        assert!(r.stdout.contains(
+            "## triangle: seek-avoidance (10 moves: 6 deep, 3 near, 1 on boundaries; seed 11)"
+        ));
+        assert!(r.stdout.contains(
+            "## triangle: push-grasp (10 moves: 6 deep, 3 near, 1 on boundaries; seed 11)"
+        ));
+        for d in ["offset-grasp", "offset-grasp-plane2", "squeeze-grasp"] {
+            assert!(
+                r.stdout.contains(&format!(
+                    "## triangle: {d} (10 moves: 5 deep, 3 near, 1 on boundaries, 1 outside; seed 11)"
+                )),
+                "{d}: {}",
+                r.stdout
+            );
+        }
+        assert!(r.stdout.contains("Total: 60 moves in"));
         assert!(r.stdout.contains("| predicted \\ simulated |"));
         assert!(r
             .stdout
@@ -183,13 +264,36 @@ fn validate_prints_tables_and_the_same_seed_gives_the_same_report() {
             .stdout
             .contains("more than 3 degrees inside: 6/6 (100.0%)"));
         assert!(r.stdout.contains("Timing: 10 moves in"));
+        assert!(r.stdout.contains("| (e1,V3) |"), "{}", r.stdout);
         assert!(r.stdout.contains(&format!("wrote {}", json.display())));
         let v: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
         assert_eq!(v["schema"], "suregrasp/1");
         assert_eq!(v["kind"], "validation");
         assert_eq!(v["diagrams"][0]["diagram"], "push-stability");
         assert_eq!(v["diagrams"][0]["trials"].as_array().unwrap().len(), 10);
-        assert_eq!(v["timing"]["moves"], 10);
+        assert_eq!(v["diagrams"][0]["trials"][0]["motion"], "push");
+        let names: Vec<&str> = v["diagrams"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["diagram"].as_str().unwrap())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "push-stability",
+                "seek-avoidance",
+                "offset-grasp",
+                "offset-grasp-plane2",
+                "squeeze-grasp",
+                "push-grasp"
+            ]
+        );
+        assert_eq!(v["diagrams"][2]["trials"][0]["motion"], "offset");
+        assert_eq!(v["diagrams"][5]["trials"][0]["motion"], "push-grasp");
+        assert_eq!(v["not_validated"], serde_json::json!([]));
+        assert_eq!(v["timing"]["moves"], 60);
+        assert_eq!(v["timing"]["per_diagram"].as_array().unwrap().len(), 6);
         reports.push(without_timing(v));
     }
     assert_eq!(reports[0], reports[1]);

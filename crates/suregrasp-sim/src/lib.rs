@@ -10,14 +10,15 @@
 //! analysis says the table's friction coefficient does not matter, so it is a free parameter
 //! here ([`Friction::table_mu`]).
 //!
-//! Only one-finger pushes are simulated today ([`Motion::Push`]); the two-finger motions are
-//! named so that callers can ask for them and get [`SimError::NotAvailable`] until the squeeze
-//! analysis lands.
+//! Every motion of the analysis runs: one-finger pushes ([`Motion::Push`], module [`push`])
+//! and the two-finger squeezes ([`Motion::Squeeze`], [`Motion::Offset`], [`Motion::Offset2`],
+//! [`Motion::PushGrasp`], module [`squeeze`]).
 //!
 //! | module | what |
 //! |---|---|
 //! | [`world`] | the rapier world: table, part, fingers, settings applied |
 //! | [`push`] | one push: placement, push length, settling, outcome |
+//! | [`squeeze`] | two fingers: which finger first, delay, clamping, what each finger touches |
 //! | [`validate`] | sampling moves across a diagram and comparing predicted with simulated outcomes |
 //!
 //! This crate prints nothing and reads no files.
@@ -66,6 +67,7 @@
 //! ```
 
 pub mod push;
+pub mod squeeze;
 pub mod validate;
 pub mod world;
 
@@ -120,6 +122,24 @@ pub struct Settings {
     pub still_deg: f64,
     /// A vertex closer than this to the finger's face (part diameters) touches it.
     pub touch_tol: f64,
+    /// Offset squeezes: the second finger enters this far from the part (part diameters,
+    /// 0.002), so it touches almost at once.
+    pub second_gap: f64,
+    /// Two fingers sunk this far into the part together (part diameters, 0.003) clamp it:
+    /// see [`squeeze`].
+    pub clamp_depth: f64,
+    /// Time a part that seems clamped is held with the fingers stopped, to see that it stays
+    /// touching both and still, before the outcome is read, seconds (0.1).
+    pub hold_s: f64,
+    /// Closing speed of each finger once both touch, m/s (0.005: slow enough that the part,
+    /// with its inflated yaw inertia, turns with the fingers instead of lagging into them).
+    pub squeeze_speed: f64,
+    /// An edge within this angle of a finger's face (degrees, 0.5) lies flat on it at the end
+    /// of a squeeze.
+    pub flat_tol_deg: f64,
+    /// Closing of the fingers after both touch beyond which a squeeze gives up unclamped
+    /// (part diameters, 1).
+    pub squeeze_limit: f64,
 }
 
 impl Default for Settings {
@@ -144,6 +164,12 @@ impl Default for Settings {
             settle_window: 0.1,
             still_deg: 0.05,
             touch_tol: 0.002,
+            second_gap: 0.002,
+            clamp_depth: 0.003,
+            hold_s: 0.1,
+            squeeze_speed: 0.005,
+            flat_tol_deg: 0.5,
+            squeeze_limit: 1.0,
         }
     }
 }
@@ -170,7 +196,7 @@ impl Friction {
     }
 }
 
-/// The moves of the analysis. Only [`Motion::Push`] can be simulated so far.
+/// The moves of the analysis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Motion {
@@ -178,9 +204,9 @@ pub enum Motion {
     Push,
     /// Two parallel fingers closing.
     Squeeze,
-    /// Squeeze with the second finger arriving late (`delay`).
+    /// Finger 1 pushes first, for `delay`; then finger 2 closes.
     Offset,
-    /// Offset squeeze, the other finger late.
+    /// Finger 2 pushes first, for `delay`; then finger 1 closes.
     Offset2,
     /// Push, then squeeze.
     PushGrasp,
@@ -216,17 +242,15 @@ pub struct Move {
     pub phi: f64,
     /// Motion direction, degrees counter-clockwise from the plane, `0 < delta < 180`.
     pub delta: f64,
-    /// Two-finger motions: how much later (millimetres of finger travel in the simulation) the
-    /// second finger starts. Not used by pushes.
+    /// `offset` and `offset2`: how far (millimetres of normal travel after its first contact)
+    /// the first finger pushes alone before the second finger closes; 0 when absent. Refused
+    /// for the other motions.
     pub delay: Option<f64>,
 }
 
 /// Why a move could not be simulated.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimError {
-    /// The motion needs an analysis that does not exist yet.
-    #[error("--motion {}: not simulated yet: only pushes run in the physics check so far", .0.name())]
-    NotAvailable(Motion),
     /// The move's parameters are invalid.
     #[error("{0}")]
     BadMove(String),
@@ -236,13 +260,14 @@ pub enum SimError {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum End {
-    /// Settled: an edge flat against the finger and not turning.
+    /// Settled: an edge flat against the finger and not turning; for a squeeze, clamped with an
+    /// edge flat on at least one finger (a grasp).
     Stable,
     /// Still turning when the push ended.
     Rolling,
     /// Neither settled nor turning (e.g. balanced on a vertex).
     Unsettled,
-    /// Two fingers, each on a vertex, jammed (squeeze only; never produced yet).
+    /// Two fingers, each on a vertex, clamping the part (a (V-V) wedge; squeezes only).
     Wedged,
 }
 
@@ -311,6 +336,31 @@ pub struct Trajectory {
     pub lost_contact: bool,
     /// Metres per part-file unit.
     pub scale_m_per_unit: f64,
+    /// Two-finger motions: the squeeze phase (absent for a push).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub squeeze: Option<SqueezeTrajectory>,
+}
+
+/// Numbers about a two-finger move. For these moves the [`Trajectory`]'s push numbers
+/// (first contact, normal travel, settling, slide, lost contact) are the first finger's
+/// (finger 1 for `squeeze`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SqueezeTrajectory {
+    /// The finger that touched first (1 or 2; absent for `squeeze`, where both start at once).
+    pub first_finger: Option<usize>,
+    /// The first finger's normal travel after contact when the second finger entered, metres.
+    pub second_entered_after_m: Option<f64>,
+    /// Simulated time at which both fingers touched, seconds.
+    pub both_touching_after_s: Option<f64>,
+    /// Part rotation from first contact until both fingers touched, degrees.
+    pub rotation_before_squeeze_deg: Option<f64>,
+    /// Part rotation while both fingers touched, degrees.
+    pub squeeze_rotation_deg: Option<f64>,
+    /// How much the faces closed while both touched, metres.
+    pub squeeze_closing_m: Option<f64>,
+    /// The depth the fingers had sunk into the part when it counted as clamped, metres
+    /// (absent: never clamped).
+    pub clamp_depth_m: Option<f64>,
 }
 
 /// The poses at one moment, for drawings.
@@ -322,8 +372,9 @@ pub struct Snapshot {
     pub normal_travel: f64,
     /// The part's pose (table frame).
     pub part: Pose2,
-    /// Middle of each finger's contact face (table frame, metres).
-    pub finger_faces: Vec<[f64; 2]>,
+    /// Middle of each finger's contact face (table frame, metres): finger 1 (plane #1), then,
+    /// for two-finger motions, finger 2; `None` while that finger has not entered yet.
+    pub finger_faces: Vec<Option<[f64; 2]>>,
 }
 
 /// The result of a simulated move.
@@ -371,6 +422,8 @@ pub fn simulate(
             }
             push::simulate_push(part, mv.phi, mv.delta, friction, settings)
         }
-        other => Err(SimError::NotAvailable(other)),
+        other => {
+            squeeze::simulate_squeeze(part, other, mv.phi, mv.delta, mv.delay, friction, settings)
+        }
     }
 }

@@ -265,7 +265,7 @@ impl<'a> Run<'a> {
             time_s: self.steps as f64 * self.settings.dt,
             normal_travel: s,
             part: pose,
-            finger_faces: vec![scene.finger_face_point(0)],
+            finger_faces: vec![Some(scene.finger_face_point(0))],
         });
     }
 
@@ -348,6 +348,7 @@ impl<'a> Run<'a> {
                 max_penetration_m: (-self.min_gap_after_contact).max(0.0),
                 lost_contact: self.max_gap_after_contact > 4.0 * touch,
                 scale_m_per_unit: self.settings.size_m / diameter(self.part.vertices()),
+                squeeze: None,
             },
             snapshots: self.snapshots,
         }

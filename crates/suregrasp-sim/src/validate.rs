@@ -11,20 +11,35 @@
 //! * `boundary` (10%): a uniform point on a region boundary itself: in no region, so there is
 //!   no prediction, and the simulated outcomes are only tallied.
 //!
+//! For the push-stability diagram the boundaries are its divergent lines and dashed partial
+//! boundaries; for the squeezing diagrams (seek/avoidance, offset-grasp, offset-grasp-plane2,
+//! squeeze-grasp, push-grasp) they are the regions' outlines. The squeezing diagrams but
+//! seek/avoidance leave moves with no guarantee, so for them a fourth stratum, `outside` (10%,
+//! taken from `deep`), draws uniform moves in no region (no prediction; tallied only).
+//!
+//! **Executions.** Each sample is one simulated execution of what its diagram promises:
+//! a push for push-stability; both fingers at once (`squeeze`) for seek/avoidance; finger 1
+//! first (`offset`) for offset-grasp and finger 2 first (`offset2`) for offset-grasp-plane2,
+//! each with a delay drawn per move ([`draw_delay`]); for squeeze-grasp either finger first
+//! with a drawn delay, or both at once; `push-grasp` for push-grasp.
+//!
 //! `delta` is kept in `[DELTA_MIN, 180 - DELTA_MIN]` (a push's length in finger travel grows as
 //! `1 / sin delta`). The table's friction coefficient is drawn per move, uniform in
 //! [`TABLE_MU_RANGE`] (the analysis says it does not matter), unless fixed.
 //!
 //! **Comparison.** A move predicted to end on edge `e_k` agrees when the simulation ends stable
 //! with `e_k` flat on the finger; a move predicted to roll agrees when the part is still turning
-//! at the end of the push.
+//! at the end of the push. A move predicted to end in grasp `(f1, f2)` agrees when the squeeze
+//! ends clamped ([`End::Stable`]) with `f1` on finger 1 and `f2` on finger 2; a move predicted
+//! to wedge on `(V_i, V_j)` agrees when the simulation ends [`End::Wedged`] on those vertices.
 
 use crate::{simulate, End, Friction, Motion, Move, MoveResult, Settings, SimError, Touch};
 use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
-use suregrasp_core::diagram::{BoundaryKind, Diagram, Label, Location};
+use suregrasp_core::contact_pairs::Feature;
+use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, Location};
 use suregrasp_core::part::Part;
 
 /// Margin (degrees) that separates `near` from `deep` moves.
@@ -35,6 +50,58 @@ pub const DELTA_MIN: f64 = 5.0;
 pub const TABLE_MU_RANGE: [f64; 2] = [0.2, 0.8];
 /// Margin bins of the agreement table, degrees (lower edges; the last bin is open).
 pub const MARGIN_BINS: [f64; 8] = [0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0, 20.0];
+/// Delays drawn for offset squeezes: 0 with probability 1/4, uniform in `[0, DELAY_MM[0])`
+/// with 1/2, uniform in `[DELAY_MM[0], DELAY_MM[1])` (long enough for most pushes to settle)
+/// with 1/4; millimetres of the first finger's normal travel after contact.
+pub const DELAY_MM: [f64; 2] = [20.0, 60.0];
+
+/// Every diagram of `part`, in the order validated: push-stability, seek/avoidance,
+/// offset-grasp, offset-grasp-plane2, squeeze-grasp, push-grasp.
+pub fn diagrams(part: &Part) -> Vec<Diagram> {
+    use suregrasp_core::grasp::*;
+    let a = Analysis::new(part);
+    vec![
+        a.push.clone(),
+        seek_avoidance_diagram_with(part, &a),
+        offset_grasp_with(part, &a),
+        offset_grasp_plane2_with(part, &a),
+        squeeze_grasp_with(part, &a),
+        push_grasp_with(part, &a),
+    ]
+}
+
+/// A delay for an offset squeeze ([`DELAY_MM`]).
+pub fn draw_delay(rng: &mut Rng) -> f64 {
+    let u = rng.unit();
+    if u < 0.25 {
+        0.0
+    } else if u < 0.75 {
+        rng.range(0.0, DELAY_MM[0])
+    } else {
+        rng.range(DELAY_MM[0], DELAY_MM[1])
+    }
+}
+
+/// The execution of one move of a `kind` diagram: the motion and its delay (millimetres).
+fn draw_execution(kind: DiagramKind, rng: &mut Rng) -> (Motion, Option<f64>) {
+    match kind {
+        DiagramKind::PushStability => (Motion::Push, None),
+        DiagramKind::SeekAvoidance => (Motion::Squeeze, None),
+        DiagramKind::OffsetGrasp => (Motion::Offset, Some(draw_delay(rng))),
+        DiagramKind::OffsetGraspPlane2 => (Motion::Offset2, Some(draw_delay(rng))),
+        DiagramKind::SqueezeGrasp => {
+            let u = rng.unit();
+            if u < 0.2 {
+                (Motion::Squeeze, None)
+            } else if u < 0.6 {
+                (Motion::Offset, Some(draw_delay(rng)))
+            } else {
+                (Motion::Offset2, Some(draw_delay(rng)))
+            }
+        }
+        DiagramKind::PushGrasp => (Motion::PushGrasp, None),
+    }
+}
 
 /// SplitMix64: a tiny, stable pseudo-random generator (the sequence for a seed never changes).
 #[derive(Clone, Debug)]
@@ -73,6 +140,8 @@ pub enum Stratum {
     Near,
     /// On a boundary: in no region.
     Boundary,
+    /// Away from every region (squeezing diagrams with moves left uncovered): no guarantee.
+    Outside,
 }
 
 impl Stratum {
@@ -82,6 +151,7 @@ impl Stratum {
             Stratum::Deep => "deep",
             Stratum::Near => "near",
             Stratum::Boundary => "boundary",
+            Stratum::Outside => "outside",
         }
     }
 }
@@ -97,7 +167,13 @@ pub struct Sample {
     pub delta: f64,
     /// Table friction used for this move.
     pub table_mu: f64,
-    /// The predicted outcome: `e1`.. (1-based), `rolls`, or `none` (no guarantee).
+    /// The motion simulated.
+    pub motion: Motion,
+    /// `offset`, `offset2`: the first finger's push before the second closes, millimetres.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delay_mm: Option<f64>,
+    /// The predicted outcome: `e1`.. (1-based), `rolls`, a grasp `(e1,V3)`, a wedge
+    /// `wedged (V1,V2)`, or `none` (no guarantee).
     pub predicted: String,
     /// The prediction's label, when inside a region.
     #[serde(skip)]
@@ -109,13 +185,38 @@ pub struct Sample {
 /// Draw `n` moves of `diagram` from `seed` (fixed table friction if `table_mu` is given).
 pub fn sample_moves(diagram: &Diagram, n: usize, seed: u64, table_mu: Option<f64>) -> Vec<Sample> {
     let mut rng = Rng::new(seed);
+    let kind = diagram.kind;
+    let is_push = kind == DiagramKind::PushStability;
+    let covered: f64 = diagram.regions.iter().map(|r| r.region.area()).sum();
     let n_boundary = n / 10;
     let n_near = (3 * n) / 10;
-    let n_deep = n - n_near - n_boundary;
-    let segments: Vec<([f64; 2], [f64; 2], f64)> = diagram
-        .boundaries
+    // Only squeezing diagrams with uncovered moves get outside samples (push-stability covers
+    // every move off its boundaries, and its sample sequence stays as it always was).
+    let n_outside = if !is_push && covered < 0.999 * 180.0 * 360.0 {
+        n / 10
+    } else {
+        0
+    };
+    let n_deep = n - n_near - n_boundary - n_outside;
+    // Push-stability: its divergent and partial lines (the convergent ones lie inside regions);
+    // squeezing diagrams: every region outline.
+    let bounds: Vec<Boundary> = if is_push {
+        diagram
+            .boundaries
+            .iter()
+            .filter(|b| matches!(b.kind, BoundaryKind::Divergent | BoundaryKind::Partial))
+            .copied()
+            .collect()
+    } else {
+        diagram
+            .regions
+            .iter()
+            .flat_map(|r| r.region.outline())
+            .flat_map(|(a, b)| Boundary::wrapped(BoundaryKind::Outline, a, b))
+            .collect()
+    };
+    let segments: Vec<([f64; 2], [f64; 2], f64)> = bounds
         .iter()
-        .filter(|b| matches!(b.kind, BoundaryKind::Divergent | BoundaryKind::Partial))
         .filter_map(|b| clip_delta(b.from, b.to))
         .map(|(a, b)| (a, b, (a[0] - b[0]).hypot(a[1] - b[1])))
         .filter(|s| s.2 > 0.0)
@@ -147,11 +248,14 @@ pub fn sample_moves(diagram: &Diagram, n: usize, seed: u64, table_mu: Option<f64
             Location::Inside(i) => (Some(diagram.regions[i].label), diagram.margin(delta, phi)),
             _ => (None, 0.0),
         };
+        let (motion, delay_mm) = draw_execution(kind, rng);
         out.push(Sample {
             stratum,
             phi,
             delta,
             table_mu,
+            motion,
+            delay_mm,
             predicted: label_name(label),
             label,
             margin_deg: margin,
@@ -198,6 +302,16 @@ pub fn sample_moves(diagram: &Diagram, n: usize, seed: u64, table_mu: Option<f64
         push(&mut rng, Stratum::Boundary, p[0], p[1]);
         made += 1;
     }
+    made = 0;
+    while made < n_outside && tries < 4 * cap {
+        tries += 1;
+        let delta = rng.range(DELTA_MIN, 180.0 - DELTA_MIN);
+        let phi = rng.range(0.0, 360.0);
+        if diagram.locate(delta, phi) == Location::Boundary {
+            push(&mut rng, Stratum::Outside, delta, phi);
+            made += 1;
+        }
+    }
     out
 }
 
@@ -215,21 +329,56 @@ fn clip_delta(a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
     (d1 > d0).then(|| (at(d0), at(d1)))
 }
 
-/// `e1`.. for an edge label, `rolls`, or `none`.
+/// A feature's paper name, `e1` or `V3`.
+fn feature_name(f: Feature) -> String {
+    match f {
+        Feature::Edge(k) => format!("e{}", Part::edge_label(k)),
+        Feature::Vertex(i) => format!("V{}", i + 1),
+    }
+}
+
+/// What a finger touches, as a name: `e1`, `V3`, `-` (nothing) or `several`.
+fn touch_name(t: Option<&Touch>) -> String {
+    match t {
+        Some(Touch::Edge { edge }) => format!("e{}", edge + 1),
+        Some(Touch::Vertex { vertex }) => format!("V{}", vertex + 1),
+        Some(Touch::Several { .. }) => "several".into(),
+        Some(Touch::None) | None => "-".into(),
+    }
+}
+
+/// `e1`.. for an edge label, `rolls`, `(e1,V3)` for a grasp, `wedged (V1,V2)`, or `none`.
 pub fn label_name(label: Option<Label>) -> String {
     match label {
         Some(Label::Edge { edge }) => format!("e{}", Part::edge_label(edge)),
         Some(Label::Rolls) => "rolls".into(),
-        // Squeeze labels: not simulated yet.
-        Some(Label::Grasp { .. }) => "grasp".into(),
-        Some(Label::Wedged { .. }) => "wedged".into(),
+        Some(Label::Grasp { plane1, plane2 }) => {
+            format!("({},{})", feature_name(plane1), feature_name(plane2))
+        }
+        Some(Label::Wedged { plane1, plane2 }) => {
+            format!("wedged ({},{})", feature_name(plane1), feature_name(plane2))
+        }
         None => "none".into(),
     }
 }
 
 /// The simulated outcome in the vocabulary of the predictions: `e1`.. (stable on that edge),
-/// `rolling`, or the end state with what touches (`unsettled V2`, `stable V1`...).
+/// `rolling`, or the end state with what touches (`unsettled V2`, `stable V1`...); for two
+/// fingers `(e1,V3)` (a grasp), `wedged (V1,V2)`, `rolling`, or the end state with what
+/// touches each finger (`unsettled (V1,-)`).
 pub fn outcome_name(r: &MoveResult) -> String {
+    if r.fingers.len() == 2 {
+        let pair = format!(
+            "({},{})",
+            touch_name(r.fingers.first()),
+            touch_name(r.fingers.get(1))
+        );
+        return match r.end {
+            End::Stable => pair,
+            End::Rolling => "rolling".into(),
+            end => format!("{} {pair}", end.name()),
+        };
+    }
     match (r.end, r.fingers.first()) {
         (End::Stable, Some(Touch::Edge { edge })) => format!("e{}", Part::edge_label(*edge)),
         (End::Rolling, _) => "rolling".into(),
@@ -245,13 +394,32 @@ pub fn outcome_name(r: &MoveResult) -> String {
     }
 }
 
+/// The simulation's [`Touch`] as the analysis's [`Feature`], when it is one.
+pub fn touch_feature(t: &Touch) -> Option<Feature> {
+    match t {
+        Touch::Edge { edge } => Some(Feature::Edge(*edge)),
+        Touch::Vertex { vertex } => Some(Feature::Vertex(*vertex)),
+        Touch::None | Touch::Several { .. } => None,
+    }
+}
+
 /// Does the simulated result agree with the prediction? `None` when there is no prediction.
 pub fn agrees(label: Option<Label>, r: &MoveResult) -> Option<bool> {
+    let pair = || {
+        Some((
+            touch_feature(r.fingers.first()?)?,
+            touch_feature(r.fingers.get(1)?)?,
+        ))
+    };
     match label? {
         Label::Edge { edge } => Some(r.stable_edge() == Some(edge)),
         Label::Rolls => Some(r.end == End::Rolling),
-        // Squeeze labels: no squeeze simulation yet.
-        Label::Grasp { .. } | Label::Wedged { .. } => None,
+        Label::Grasp { plane1, plane2 } => {
+            Some(r.end == End::Stable && pair() == Some((plane1, plane2)))
+        }
+        Label::Wedged { plane1, plane2 } => {
+            Some(r.end == End::Wedged && pair() == Some((plane1, plane2)))
+        }
     }
 }
 
@@ -278,7 +446,7 @@ pub struct Trial {
 /// One simulated sample and its wall time, or why it could not be simulated.
 type TrialResult = Result<(Trial, Duration), SimError>;
 
-/// Simulate every sample of `part` (pushes), on `jobs` threads; `progress` is called after
+/// Simulate every sample of `part` (each its own motion), on `jobs` threads; `progress` is called after
 /// each move. Returns the trials in sample order and each move's wall time.
 pub fn run_trials(
     part: &Part,
@@ -301,10 +469,10 @@ pub fn run_trials(
                 let r = simulate(
                     part,
                     &Move {
-                        motion: Motion::Push,
+                        motion: s.motion,
                         phi: s.phi,
                         delta: s.delta,
-                        delay: None,
+                        delay: s.delay_mm,
                     },
                     Friction {
                         finger_mu: part.mu(),
@@ -415,6 +583,7 @@ impl DiagramValidation {
         confusion.sort_by(|a, b| {
             order_key(&a.predicted)
                 .cmp(&order_key(&b.predicted))
+                .then(a.predicted.cmp(&b.predicted))
                 .then(order_key(&a.simulated).cmp(&order_key(&b.simulated)))
                 .then(a.simulated.cmp(&b.simulated))
         });
@@ -458,10 +627,13 @@ impl DiagramValidation {
     }
 }
 
-/// Sort key for outcome names: edges by number, then `rolls`/`rolling`, then the rest.
+/// Sort key for outcome names: edges by number, then grasps, then `rolls`/`rolling`, then the
+/// rest (ties broken by name).
 fn order_key(name: &str) -> (u8, usize) {
     if let Some(k) = name.strip_prefix('e').and_then(|k| k.parse::<usize>().ok()) {
         (0, k)
+    } else if name.starts_with('(') {
+        (0, usize::MAX)
     } else if name == "rolls" || name == "rolling" {
         (1, 0)
     } else if name == "none" {
@@ -510,12 +682,73 @@ mod tests {
             match m.stratum {
                 Stratum::Deep => assert!(m.margin_deg > NEAR_DEG && m.label.is_some()),
                 Stratum::Near => assert!(m.margin_deg <= NEAR_DEG && m.label.is_some()),
-                Stratum::Boundary => assert!(m.label.is_none() && m.predicted == "none"),
+                Stratum::Boundary | Stratum::Outside => {
+                    assert!(m.label.is_none() && m.predicted == "none")
+                }
             }
+            assert_eq!((m.motion, m.delay_mm), (Motion::Push, None));
         }
         assert_eq!(s.iter().filter(|m| m.stratum == Stratum::Deep).count(), 60);
         assert_eq!(s.iter().filter(|m| m.stratum == Stratum::Near).count(), 30);
         assert_eq!(s, sample_moves(&d, 100, 3, None));
         assert_ne!(s, sample_moves(&d, 100, 4, None));
+    }
+
+    #[test]
+    fn squeeze_samples_carry_their_executions() {
+        let p = triangle();
+        let all = diagrams(&p);
+        let kinds: Vec<&str> = all.iter().map(|d| d.kind.name()).collect();
+        assert_eq!(
+            kinds,
+            [
+                "push-stability",
+                "seek-avoidance",
+                "offset-grasp",
+                "offset-grasp-plane2",
+                "squeeze-grasp",
+                "push-grasp"
+            ]
+        );
+        for d in &all[1..] {
+            let s = sample_moves(d, 50, 7, Some(0.4));
+            assert_eq!(s.len(), 50, "{}", d.kind.name());
+            let outside = s.iter().filter(|m| m.stratum == Stratum::Outside).count();
+            // Seek/avoidance covers every move, and the triangle's push-grasp all but its
+            // thin rolling bands (under 0.1% of the rectangle); the others leave some uncovered.
+            let covers = matches!(d.kind, DiagramKind::SeekAvoidance | DiagramKind::PushGrasp);
+            assert_eq!(outside, if covers { 0 } else { 5 }, "{}", d.kind.name());
+            for m in &s {
+                assert_eq!(m.table_mu, 0.4);
+                match m.stratum {
+                    Stratum::Deep => assert!(m.margin_deg > NEAR_DEG),
+                    Stratum::Near => assert!(m.margin_deg <= NEAR_DEG && m.label.is_some()),
+                    _ => assert!(m.label.is_none()),
+                }
+                let ok = match d.kind {
+                    DiagramKind::SeekAvoidance => m.motion == Motion::Squeeze,
+                    DiagramKind::OffsetGrasp => m.motion == Motion::Offset,
+                    DiagramKind::OffsetGraspPlane2 => m.motion == Motion::Offset2,
+                    DiagramKind::PushGrasp => m.motion == Motion::PushGrasp,
+                    _ => m.motion != Motion::Push && m.motion != Motion::PushGrasp,
+                };
+                assert!(ok, "{}: {:?}", d.kind.name(), m.motion);
+                let offset = matches!(m.motion, Motion::Offset | Motion::Offset2);
+                assert_eq!(m.delay_mm.is_some(), offset);
+                if let Some(x) = m.delay_mm {
+                    assert!((0.0..DELAY_MM[1]).contains(&x));
+                }
+            }
+        }
+        // The triangle's squeeze-grasp labels are its two grasps.
+        let names: std::collections::BTreeSet<String> = all[4]
+            .regions
+            .iter()
+            .map(|r| label_name(Some(r.label)))
+            .collect();
+        assert_eq!(
+            names.into_iter().collect::<Vec<_>>(),
+            ["(V3,e1)", "(e1,V3)"]
+        );
     }
 }

@@ -123,6 +123,9 @@ pub struct Scene {
     part: RigidBodyHandle,
     fingers: Vec<(RigidBodyHandle, FingerSpec)>,
     half_thickness: f64,
+    finger_mu: f64,
+    /// Bottom and top of the fingers' height band, metres.
+    finger_z: [f64; 2],
     started: bool,
 }
 
@@ -177,46 +180,65 @@ impl Scene {
             .additional_mass_properties(mass_properties(part, settings));
         let (part_handle, _) = world.insert(body, collider);
 
-        // The fingers: kinematic boxes, body frame x along d, y along the normal, the contact
-        // face at local y = +thickness / 2.
-        let t = settings.finger_thickness_m;
-        let (z0, z1) = (settings.finger_band[0] * h, settings.finger_band[1] * h);
-        let finger_z = 0.5 * (z0 + z1);
-        let mut handles = Vec::new();
-        for f in fingers {
-            let n = f.normal();
-            let centre = [
-                f.face_point[0] - 0.5 * t * n[0],
-                f.face_point[1] - 0.5 * t * n[1],
-            ];
-            let yaw = f.dir[1].atan2(f.dir[0]);
-            let body = RigidBodyBuilder::kinematic_velocity_based()
-                .translation(Vector::new(centre[0], centre[1], finger_z))
-                .rotation(Vector::new(0.0, 0.0, yaw));
-            let collider = ColliderBuilder::cuboid(f.half_length, 0.5 * t, 0.5 * (z1 - z0))
-                .friction(finger_mu)
-                .friction_combine_rule(CoefficientCombineRule::Min)
-                .restitution(0.0);
-            let (hnd, _) = world.insert(body, collider);
-            handles.push((hnd, *f));
-        }
-        Scene {
+        let mut scene = Scene {
             world,
             part: part_handle,
-            fingers: handles,
-            half_thickness: 0.5 * t,
+            fingers: Vec::new(),
+            half_thickness: 0.5 * settings.finger_thickness_m,
+            finger_mu,
+            finger_z: [settings.finger_band[0] * h, settings.finger_band[1] * h],
             started: false,
+        };
+        for f in fingers {
+            scene.add_finger(*f);
         }
+        scene
     }
 
-    /// Set the fingers moving at their velocities (idempotent).
+    /// Add a finger, at rest, while the simulation runs (the second finger of an offset
+    /// squeeze enters this way, so it cannot disturb the first finger's push). Returns its
+    /// index. The finger is a kinematic box: body frame x along `d`, y along the normal, the
+    /// contact face at local y = +thickness / 2.
+    pub fn add_finger(&mut self, f: FingerSpec) -> usize {
+        let t = 2.0 * self.half_thickness;
+        let [z0, z1] = self.finger_z;
+        let n = f.normal();
+        let centre = [
+            f.face_point[0] - 0.5 * t * n[0],
+            f.face_point[1] - 0.5 * t * n[1],
+        ];
+        let yaw = f.dir[1].atan2(f.dir[0]);
+        let body = RigidBodyBuilder::kinematic_velocity_based()
+            .translation(Vector::new(centre[0], centre[1], 0.5 * (z0 + z1)))
+            .rotation(Vector::new(0.0, 0.0, yaw));
+        let collider = ColliderBuilder::cuboid(f.half_length, 0.5 * t, 0.5 * (z1 - z0))
+            .friction(self.finger_mu)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .restitution(0.0);
+        let (hnd, _) = self.world.insert(body, collider);
+        self.fingers.push((hnd, f));
+        self.fingers.len() - 1
+    }
+
+    /// Set finger `i` moving at velocity `v` (table frame, m/s; `[0, 0]` stops it).
+    pub fn set_finger_velocity(&mut self, i: usize, v: [f64; 2]) {
+        let h = self.fingers[i].0;
+        self.world.bodies[h].set_linvel(Vector::new(v[0], v[1], 0.0), true);
+    }
+
+    /// Number of fingers in the world.
+    pub fn finger_count(&self) -> usize {
+        self.fingers.len()
+    }
+
+    /// Set the fingers present moving at their specs' velocities (idempotent).
     pub fn start_fingers(&mut self) {
         if self.started {
             return;
         }
         self.started = true;
-        for (h, f) in &self.fingers {
-            self.world.bodies[*h].set_linvel(Vector::new(f.velocity[0], f.velocity[1], 0.0), true);
+        for i in 0..self.fingers.len() {
+            self.set_finger_velocity(i, self.fingers[i].1.velocity);
         }
     }
 

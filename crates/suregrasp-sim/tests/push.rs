@@ -164,15 +164,31 @@ fn squeezes_are_not_available_yet_and_bad_pushes_are_refused() {
     };
     let s = Settings::default();
     let p = square(1.0);
+    // A delay only where a finger pushes alone for it; a delay within the push length.
+    for m in [Motion::Squeeze, Motion::PushGrasp] {
+        let e = simulate(&p, &mv(m, 90.0, Some(5.0)), f, &s).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("--delay applies only to offset and offset2"),
+            "{e}"
+        );
+    }
+    for d in [-1.0, f64::NAN, 1e6] {
+        let e = simulate(&p, &mv(Motion::Offset, 90.0, Some(d)), f, &s).unwrap_err();
+        assert!(e.to_string().starts_with("--delay: "), "{e}");
+    }
     for m in [
         Motion::Squeeze,
         Motion::Offset,
         Motion::Offset2,
         Motion::PushGrasp,
     ] {
-        let e = simulate(&p, &mv(m, 90.0, Some(5.0)), f, &s).unwrap_err();
-        assert_eq!(e, SimError::NotAvailable(m));
-        assert!(e.to_string().contains("not simulated yet"));
+        for delta in [0.0, 180.0, f64::NAN] {
+            assert!(matches!(
+                simulate(&p, &mv(m, delta, None), f, &s),
+                Err(SimError::BadMove(_))
+            ));
+        }
     }
     for delta in [0.0, 180.0, -10.0, f64::NAN] {
         assert!(matches!(
