@@ -8,9 +8,9 @@
 //!
 //! Why this representation: intersecting two diagrams (the squeeze-grasp diagram) is a merge of
 //! sorted delta breakpoints followed by per-strip interval intersection; eroding by an
-//! uncertainty rectangle reduces, strip by strip, to min/max of linear functions; point location
-//! is a binary search on delta. All are exact up to floating-point rounding of the lines'
-//! intersection points; nothing is sampled or rasterised.
+//! uncertainty rectangle is shrinking intervals, in phi on these strips and in delta on the
+//! region re-cut into horizontal strips (`region/erosion.rs`). All are exact up to
+//! floating-point rounding of the lines' intersection points; nothing is sampled or rasterised.
 //!
 //! phi values inside a region are *unwrapped*: a region around `phi = 0` may have `phi < 0` or
 //! `phi > 360`, so that its outline has no artificial cut at the seam. [`Region::polygons`]
