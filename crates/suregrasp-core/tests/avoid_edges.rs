@@ -10,20 +10,10 @@ use suregrasp_core::grasp::{
     offset_grasp_with, push_grasp_with, seek_avoidance_diagram_with, squeeze_grasp_with, Analysis,
 };
 use suregrasp_core::numeric::norm360;
-use suregrasp_core::part::Part;
 use suregrasp_oracle::{simulate_push, PushResult};
 
-fn part_strategy() -> impl Strategy<Value = Part> {
-    (
-        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..10),
-        0.0f64..0.8,
-    )
-        .prop_filter_map("degenerate", |(pts, mu)| {
-            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
-            let (p, _) = Part::new("random", &pts, None, mu).ok()?;
-            (p.area() > 0.1).then_some(p)
-        })
-}
+mod common;
+use common::{random_part, triangle};
 
 /// Does the closed stretch of orientations swept from `a` by `turn` degrees hold `f`?
 fn sweeps(a: f64, turn: f64, f: f64) -> bool {
@@ -44,7 +34,7 @@ proptest! {
     })]
 
     #[test]
-    fn guaranteed_pushes_never_lie_flat_on_an_avoided_edge(part in part_strategy(), k in 0usize..10, seed in any::<u64>()) {
+    fn guaranteed_pushes_never_lie_flat_on_an_avoided_edge(part in random_part(3..10, 0.0..0.8), k in 0usize..10, seed in any::<u64>()) {
         let k = k % part.len();
         let a = Analysis::new(&part).avoiding(&part, &[k]);
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
@@ -66,7 +56,7 @@ proptest! {
     }
 
     #[test]
-    fn no_combined_region_grasps_an_avoided_edge(part in part_strategy(), k in 0usize..10) {
+    fn no_combined_region_grasps_an_avoided_edge(part in random_part(3..10, 0.0..0.8), k in 0usize..10) {
         let k = k % part.len();
         let a = Analysis::new(&part).avoiding(&part, &[k]);
         for d in [
@@ -92,13 +82,7 @@ proptest! {
 /// which all hold e1, disappear, and no push may end on e1.
 #[test]
 fn triangle_with_e1_untouchable_has_no_squeeze_grasp() {
-    let (t, _) = Part::new(
-        "triangle",
-        &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
-        Some([2.6, 1.0]),
-        0.25,
-    )
-    .unwrap();
+    let t = triangle();
     let a = Analysis::new(&t).avoiding(&t, &[0]);
     assert!(squeeze_grasp_with(&t, &a).regions.is_empty());
     assert!(a

@@ -7,21 +7,11 @@ use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use suregrasp_core::grasp::squeeze_grasp;
-use suregrasp_core::part::Part;
 use suregrasp_core::push::push_stability;
 use suregrasp_core::region::Region;
 
-fn part_strategy() -> impl Strategy<Value = Part> {
-    (
-        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..9),
-        0.0f64..1.0,
-    )
-        .prop_filter_map("degenerate", |(pts, mu)| {
-            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
-            let (p, _) = Part::new("random", &pts, None, mu).ok()?;
-            (p.area() > 0.1).then_some(p)
-        })
-}
+mod common;
+use common::random_part;
 
 /// Is every point of a `k x k` grid over the rectangle in `r`? (`Region::contains` excludes
 /// points within ANGLE_TOL_DEG of the outline, so the grid is pulled in by a hair.)
@@ -84,7 +74,7 @@ proptest! {
 
     #[test]
     fn erosion_keeps_exactly_the_moves_whose_rectangle_fits(
-        part in part_strategy(), ud in 0.0f64..12.0, up in 0.0f64..25.0, seed in any::<u64>()
+        part in random_part(3..9, 0.0..1.0), ud in 0.0f64..12.0, up in 0.0f64..25.0, seed in any::<u64>()
     ) {
         let mut rng = StdRng::seed_from_u64(seed);
         for d in [push_stability(&part), squeeze_grasp(&part)] {

@@ -11,47 +11,11 @@ use suregrasp_core::numeric::norm360;
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::{plan, plan_with, plan_with_uncertainty, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
-use suregrasp_oracle::squeeze::{simulate_squeeze, Delay, Feature, Plane, SqueezeResult};
+use suregrasp_oracle::squeeze::{simulate_squeeze, Delay, Plane, SqueezeResult};
 use suregrasp_oracle::{simulate_push, PushResult};
 
-fn part_strategy() -> impl Strategy<Value = Part> {
-    (
-        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..9),
-        0.05f64..0.8,
-    )
-        .prop_filter_map("degenerate", |(pts, mu)| {
-            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
-            let (p, _) = Part::new("random", &pts, None, mu).ok()?;
-            (p.area() > 0.1).then_some(p)
-        })
-}
-
-fn triangle() -> Part {
-    Part::new(
-        "triangle",
-        &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
-        Some([2.6, 1.0]),
-        0.25,
-    )
-    .unwrap()
-    .0
-}
-
-/// The paper's Figure 3 setting.
-const FIGURE3: Uncertainty = Uncertainty {
-    mu_min: 0.15,
-    mu_max: 0.35,
-    phi: 5.0,
-    ori: 50.0,
-    delta: 5.0,
-};
-
-fn feature(f: CoreFeature) -> Feature {
-    match f {
-        CoreFeature::Vertex(i) => Feature::Vertex(i),
-        CoreFeature::Edge(k) => Feature::Edge(k),
-    }
-}
+mod common;
+use common::{feature, random_part, triangle, FIGURE3};
 
 /// Does the closed stretch of orientations swept from `a` by `turn` degrees hold `f`?
 fn sweeps(a: f64, turn: f64, f: f64) -> bool {
@@ -219,7 +183,7 @@ proptest! {
     })]
 
     #[test]
-    fn candidates_never_touch_an_avoided_edge(part in part_strategy(), k in 0usize..9) {
+    fn candidates_never_touch_an_avoided_edge(part in random_part(3..9, 0.05..0.8), k in 0usize..9) {
         let k = k % part.len();
         let p = plan_with(&part, &Uncertainty::exact(part.mu()), &[k]).unwrap();
         prop_assert_eq!(&p.avoided, &vec![k]);
@@ -243,14 +207,14 @@ proptest! {
     }
 
     #[test]
-    fn plain_plans_are_ranked_and_agree_with_the_oracle(part in part_strategy()) {
+    fn plain_plans_are_ranked_and_agree_with_the_oracle(part in random_part(3..9, 0.05..0.8)) {
         let p = plan(&part);
         check_ranking(&p)?;
         check_against_oracle(&part, &p, &[])?;
     }
 
     #[test]
-    fn avoiding_no_edge_is_the_plain_plan(part in part_strategy()) {
+    fn avoiding_no_edge_is_the_plain_plan(part in random_part(3..9, 0.05..0.8)) {
         let a = plan_with(&part, &Uncertainty::exact(part.mu()), &[]).unwrap();
         let b = plan(&part);
         // (Compared as text: wedged regions have a NaN final phi, which is never `==`.)
@@ -260,7 +224,7 @@ proptest! {
     }
 
     #[test]
-    fn avoiding_every_edge_leaves_nothing(part in part_strategy()) {
+    fn avoiding_every_edge_leaves_nothing(part in random_part(3..9, 0.05..0.8)) {
         let all: Vec<usize> = (0..part.len()).collect();
         let p = plan_with(&part, &Uncertainty::exact(part.mu()), &all).unwrap();
         prop_assert!(p.grasp_types.iter().all(|g| g.candidates.is_empty()));

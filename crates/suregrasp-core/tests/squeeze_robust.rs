@@ -8,26 +8,18 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use suregrasp_core::contact_pairs::Feature as CoreFeature;
-use suregrasp_core::diagram::{DiagramKind, Label, Location};
+use suregrasp_core::diagram::{DiagramKind, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
-use suregrasp_oracle::squeeze::{
-    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
-};
+use suregrasp_oracle::squeeze::{simulate_squeeze, squeeze_from, Delay, Plane, SqueezeResult};
 use suregrasp_oracle::{push_for, Pushed};
+
+mod common;
+use common::{agrees, random_part};
 
 /// Moves closer than this (max-norm, degrees) to their guaranteed region's outline are not
 /// checked: the grid's corners then lie on the nominal outline, where rounding decides.
 const MARGIN_DEG: f64 = 0.5;
-
-fn part_strategy() -> impl Strategy<Value = Part> {
-    prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..8).prop_filter_map("degenerate", |pts| {
-        let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
-        let (p, _) = Part::new("random", &pts, None, 0.3).ok()?;
-        (p.area() > 0.1).then_some(p)
-    })
-}
 
 fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
     (
@@ -44,38 +36,6 @@ fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
             ori,
             delta,
         })
-}
-
-fn feature(f: CoreFeature) -> Feature {
-    match f {
-        CoreFeature::Vertex(i) => Feature::Vertex(i),
-        CoreFeature::Edge(k) => Feature::Edge(k),
-    }
-}
-
-fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
-    match (label, got) {
-        (
-            Label::Grasp { plane1, plane2 },
-            SqueezeResult::Grasp {
-                plane1: g1,
-                plane2: g2,
-                final_phi: gphi,
-            },
-        ) => {
-            feature(plane1) == g1
-                && feature(plane2) == g2
-                && ((gphi - final_phi + 180.0).rem_euclid(360.0) - 180.0).abs() < 1e-6
-        }
-        (
-            Label::Wedged {
-                plane1: CoreFeature::Vertex(i),
-                plane2: CoreFeature::Vertex(j),
-            },
-            SqueezeResult::Wedged { plane1, plane2, .. },
-        ) => (i, j) == (plane1, plane2),
-        _ => false,
-    }
 }
 
 /// Every execution of the move `(delta, phi)` at friction `mu` that `kind` promises, and its
@@ -127,7 +87,7 @@ proptest! {
 
     #[test]
     fn guaranteed_squeezes_hold_over_the_whole_rectangle_and_friction_interval(
-        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..8, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
     ) {
         let mut rng = StdRng::seed_from_u64(seed);
         let mus = [u.mu_min, u.mu_max, 0.5 * (u.mu_min + u.mu_max)];
@@ -193,7 +153,7 @@ proptest! {
     /// wedged: `Avoidance::sure`.)
     #[test]
     fn friction_interval_straddling_a_wedging_threshold(
-        part in part_strategy(), pick in any::<prop::sample::Index>(), seed in any::<u64>()
+        part in random_part(3..8, 0.3..0.3001), pick in any::<prop::sample::Index>(), seed in any::<u64>()
     ) {
         let sa = suregrasp_core::squeeze::seek_avoidance(&part);
         let traps: Vec<(f64, f64)> = sa

@@ -11,16 +11,8 @@ use suregrasp_core::part::Part;
 use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
 use suregrasp_oracle::{simulate_push, PushResult};
 
-fn part_strategy() -> impl Strategy<Value = Part> {
-    prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..10).prop_filter_map(
-        "degenerate",
-        |pts| {
-            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
-            let (p, _) = Part::new("random", &pts, None, 0.3).ok()?;
-            (p.area() > 0.1).then_some(p)
-        },
-    )
-}
+mod common;
+use common::{random_part, triangle, FIGURE3};
 
 fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
     (
@@ -56,7 +48,7 @@ proptest! {
 
     #[test]
     fn guaranteed_pushes_hold_over_the_whole_rectangle_and_friction_interval(
-        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..10, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
     ) {
         let d = guaranteed(&part, DiagramKind::PushStability, &u);
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
@@ -91,7 +83,7 @@ proptest! {
     /// a larger rectangle.
     #[test]
     fn more_uncertainty_never_adds_guaranteed_moves(
-        part in part_strategy(), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..10, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
     ) {
         let friction_only = Uncertainty { phi: 0.0, ori: 0.0, delta: 0.0, ..u };
         let more_friction = Uncertainty { mu_max: u.mu_max + 0.1, ..friction_only };
@@ -138,29 +130,11 @@ proptest! {
     }
 }
 
-fn triangle() -> Part {
-    Part::new(
-        "triangle",
-        &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
-        Some([2.6, 1.0]),
-        0.25,
-    )
-    .unwrap()
-    .0
-}
-
 /// Regression named after the paper's Figure 3: orientation +-50, manipulator +-5, mu in
 /// (0.15, 0.35) leaves guaranteed squeeze moves for the triangle, both grasps of e1 with V3.
 #[test]
 fn figure_3_setting_leaves_guaranteed_squeeze_moves() {
-    let u = Uncertainty {
-        mu_min: 0.15,
-        mu_max: 0.35,
-        phi: 5.0,
-        ori: 50.0,
-        delta: 5.0,
-    };
-    let d = guaranteed(&triangle(), DiagramKind::SqueezeGrasp, &u);
+    let d = guaranteed(&triangle(), DiagramKind::SqueezeGrasp, &FIGURE3);
     assert_eq!(
         d.regions.len(),
         2,

@@ -1,0 +1,82 @@
+//! Test support shared by the core's integration tests: random parts, the paper's triangle and
+//! uncertainty, and matching the two-finger oracle's outcomes against diagram labels. (Each
+//! test file uses part of it.)
+#![allow(dead_code)]
+
+use proptest::prelude::*;
+use std::ops::Range;
+use suregrasp_core::contact_pairs::Feature as CoreFeature;
+use suregrasp_core::diagram::Label;
+use suregrasp_core::part::Part;
+use suregrasp_core::uncertainty::Uncertainty;
+use suregrasp_oracle::squeeze::{Feature, SqueezeResult};
+
+/// Random convex parts: the hull of `vertices` random points in `[-2, 2] x [-1, 1]`, area
+/// above 0.1, COF at the centroid, friction drawn from `mu`.
+pub fn random_part(vertices: Range<usize>, mu: Range<f64>) -> impl Strategy<Value = Part> {
+    (
+        prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), vertices),
+        mu,
+    )
+        .prop_filter_map("degenerate", |(pts, mu)| {
+            let pts: Vec<[f64; 2]> = pts.into_iter().map(|(x, y)| [2.0 * x, y]).collect();
+            let (p, _) = Part::new("random", &pts, None, mu).ok()?;
+            (p.area() > 0.1).then_some(p)
+        })
+}
+
+/// The paper's triangle (Figures 2, 46), as shipped in `parts/triangle.json`.
+pub fn triangle() -> Part {
+    Part::new(
+        "triangle",
+        &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+        Some([2.6, 1.0]),
+        0.25,
+    )
+    .unwrap()
+    .0
+}
+
+/// The paper's Figure 3 setting: mu in (0.15, 0.35), gripper +-5, part +-50, direction +-5.
+pub const FIGURE3: Uncertainty = Uncertainty {
+    mu_min: 0.15,
+    mu_max: 0.35,
+    phi: 5.0,
+    ori: 50.0,
+    delta: 5.0,
+};
+
+/// The oracle's name for a core feature.
+pub fn feature(f: CoreFeature) -> Feature {
+    match f {
+        CoreFeature::Vertex(i) => Feature::Vertex(i),
+        CoreFeature::Edge(k) => Feature::Edge(k),
+    }
+}
+
+/// `true` when the oracle's squeeze outcome is the region's label (and, for a grasp, its final
+/// phi).
+pub fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
+    match (label, got) {
+        (
+            Label::Grasp { plane1, plane2 },
+            SqueezeResult::Grasp {
+                plane1: g1,
+                plane2: g2,
+                final_phi: gphi,
+            },
+        ) => {
+            feature(plane1) == g1
+                && feature(plane2) == g2
+                && ((gphi - final_phi + 180.0).rem_euclid(360.0) - 180.0).abs() < 1e-6
+        }
+        (
+            Label::Wedged {
+                plane1: CoreFeature::Vertex(i),
+                plane2: CoreFeature::Vertex(j),
+            },
+            SqueezeResult::Wedged { plane1, plane2, .. },
+        ) => (i, j) == (plane1, plane2),
+        _ => false,
+    }
+}
