@@ -436,12 +436,29 @@ impl Region {
         ];
         for _ in 0..200 {
             let mut moved = false;
+            // This round's probes stay within 9 steps (max-norm) of c (eight moves at most, then
+            // a probe), so a probe's margin is at most m + 9 step and only segments within
+            // m + 18 step of c can give it: the rest are skipped, exactly (a segment is at
+            // least as far as its bounding box).
+            let reach = m + 18.0 * step;
+            let near: Vec<Segment> = segs
+                .iter()
+                .copied()
+                .filter(|&(a, b)| {
+                    let dx = (a[0].min(b[0]) - c[0]).max(c[0] - a[0].max(b[0]));
+                    dx <= reach
+                        && [-720.0, -360.0, 0.0, 360.0, 720.0].iter().any(|k| {
+                            let y = c[1] + k;
+                            (a[1].min(b[1]) - y).max(y - a[1].max(b[1])) <= reach
+                        })
+                })
+                .collect();
             for d in dirs {
                 let p = [c[0] + step * d[0], c[1] + step * d[1]];
                 if self.trap_at(p[0], p[1]).is_none() {
                     continue;
                 }
-                let mp = margin_to(segs, p[0], p[1]);
+                let mp = margin_to(&near, p[0], p[1]);
                 if mp > m + 1e-12 {
                     c = p;
                     m = mp;
