@@ -97,13 +97,21 @@ pub(crate) fn check_uncertainty_flags(f: &UncertaintyArgs) -> Result<Option<[f64
     Ok(Some([lo, hi]))
 }
 
+/// A part read for `diagram`, `query` or `plan`: the part (with the lowest friction
+/// coefficient), the uncertainty, and the file's untouchable edges (0-based, as in the file).
+pub(crate) struct Loaded {
+    pub part: Part,
+    pub u: Uncertainty,
+    pub file_avoid: Vec<usize>,
+}
+
 /// Read, validate and build the part in `path` with the uncertainty of its file, the flags
 /// replacing the file's values; warnings go to stderr. The part carries the lowest friction
 /// coefficient; the interval is in the uncertainty.
-pub(crate) fn load(path: &Path, flags: &UncertaintyArgs) -> Result<(Part, Uncertainty)> {
+pub(crate) fn load(path: &Path, flags: &UncertaintyArgs) -> Result<Loaded> {
     let mu = check_uncertainty_flags(flags)?;
     let label = path.display().to_string();
-    let (part, file_u) = read(path, mu)?;
+    let (part, file_u, file_avoid) = read(path, mu)?;
     let mut u = file_u;
     for (v, slot) in [
         (flags.u_phi, &mut u.phi),
@@ -132,11 +140,54 @@ pub(crate) fn load(path: &Path, flags: &UncertaintyArgs) -> Result<(Part, Uncert
         }
         bad(format!("{}: {}", names.join(" with "), e.message))
     })?;
-    Ok((part, u))
+    Ok(Loaded {
+        part,
+        u,
+        file_avoid,
+    })
 }
 
-/// Read a part file; `mu` replaces the file's friction.
-fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty)> {
+/// The `--avoid-edge` values, syntax only (before the part file is read): 1-based.
+fn parse_edges(flags: &[String]) -> Result<Vec<usize>> {
+    flags.iter().map(|k| parse_edge(k)).collect()
+}
+
+/// The untouchable edges of a run, 0-based: the part file's `avoid_edges` and then the
+/// `--avoid-edge` flags (`asked`, parsed from `texts`), each flag checked against the part's
+/// edges. (The planner sorts them and drops repeats.)
+fn avoid_edges(
+    path: &Path,
+    loaded: &Loaded,
+    asked: &[usize],
+    texts: &[String],
+) -> Result<Vec<usize>> {
+    let part = &loaded.part;
+    let mut avoid = loaded.file_avoid.clone();
+    for (k, text) in asked.iter().zip(texts) {
+        if *k > part.len() {
+            return Err(bad(format!(
+                "--avoid-edge {text}: {} has no edge e{k}: its edges are e1 to e{} (numbered as in the outputs: e1 the longest, counter-clockwise)",
+                path.display(),
+                part.len()
+            )));
+        }
+        avoid.push(k - 1);
+    }
+    avoid.sort_unstable();
+    avoid.dedup();
+    Ok(avoid)
+}
+
+/// The JSON form of untouchable edges (0-based).
+fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
+    avoid
+        .iter()
+        .map(|&k| FeatureRef::edge_of(part, k))
+        .collect()
+}
+
+/// Read a part file; `mu` replaces the file's friction. Also the file's untouchable edges.
+fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty, Vec<usize>)> {
     let label = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
@@ -152,7 +203,13 @@ fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty)> {
 /// uncertainty in the file is reported as not used, and the part carries the interval's lowest
 /// coefficient.
 pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
-    let (part, u) = read(path, mu.map(|m| [m, m]))?;
+    let (part, u, avoid) = read(path, mu.map(|m| [m, m]))?;
+    if !avoid.is_empty() {
+        eprintln!(
+            "warning: {}: this command has no untouchable edges; ignoring the file's avoid_edges",
+            path.display()
+        );
+    }
     if u != Uncertainty::exact(part.mu()) {
         eprintln!(
             "warning: {}: this command uses one friction coefficient and no uncertainty; ignoring the file's {}, using mu {}",
@@ -164,12 +221,17 @@ pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
     Ok(part)
 }
 
-fn build(label: &str, stem: &str, text: &str, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty)> {
-    let (part, u, warnings) = partfile::parse(label, stem, text, mu).map_err(anyhow::Error::new)?;
-    for w in &warnings {
+fn build(
+    label: &str,
+    stem: &str,
+    text: &str,
+    mu: Option<[f64; 2]>,
+) -> Result<(Part, Uncertainty, Vec<usize>)> {
+    let p = partfile::parse(label, stem, text, mu).map_err(anyhow::Error::new)?;
+    for w in &p.warnings {
         eprintln!("warning: {label}: {w}");
     }
-    Ok((part, u))
+    Ok((p.part, p.u, p.avoid_edges))
 }
 
 /// `u` in words, e.g. `mu 0.15 to 0.35, +-5 deg in delta, +-5 deg gripper and +-50 deg part
@@ -258,14 +320,24 @@ fn kind_of(kind: DiagramKindArg) -> DiagramKind {
     }
 }
 
-/// The diagram of `kind` for `part` under `u`: the nominal diagram when `u` is exact, else the
-/// guaranteed one.
-fn compute_under(kind: DiagramKindArg, part: &Part, u: &Uncertainty) -> Diagram {
-    if uncertain(part, u) {
-        uncertainty::guaranteed(part, kind_of(kind), u)
-    } else {
-        compute(kind, part)
+/// The diagram of `kind` for `part` under `u` with the edges `avoid` (0-based, in range)
+/// untouchable: the nominal diagram when `u` is exact, else the guaranteed one. With edges to
+/// avoid it is the diagram `plan` writes: the analysis (robust under uncertainty) cut by
+/// [`grasp::Analysis::avoiding`], then eroded.
+fn compute_under(kind: DiagramKindArg, part: &Part, u: &Uncertainty, avoid: &[usize]) -> Diagram {
+    if avoid.is_empty() {
+        return if uncertain(part, u) {
+            uncertainty::guaranteed(part, kind_of(kind), u)
+        } else {
+            compute(kind, part)
+        };
     }
+    let a = if uncertain(part, u) {
+        uncertainty::analysis(part, u)
+    } else {
+        grasp::Analysis::new(part)
+    };
+    uncertainty::guaranteed_with(part, kind_of(kind), u, &a.avoiding(part, avoid))
 }
 
 /// The part at the middle of the friction interval: the nominal diagrams drawn faintly under
@@ -292,7 +364,8 @@ fn compute(kind: DiagramKindArg, part: &Part) -> Diagram {
 struct DiagramDoc<'a> {
     #[serde(flatten)]
     report: DiagramReport,
-    /// The untouchable edges the diagram avoids (`plan --avoid-edge`); absent when none.
+    /// The untouchable edges the diagram avoids (`--avoid-edge`, the part file's
+    /// `avoid_edges`); absent when none.
     #[serde(skip_serializing_if = "<[FeatureRef]>::is_empty")]
     avoided_edges: &'a [FeatureRef],
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -308,11 +381,14 @@ struct PlanDoc {
     uncertainty: Option<Uncertainty>,
 }
 
-/// A query answer, plus the uncertainty it was located under when that is not exact.
+/// A query answer, plus the untouchable edges and the uncertainty it was located under when
+/// there are any and that is not exact.
 #[derive(Serialize)]
 struct QueryDoc {
     #[serde(flatten)]
     report: QueryReport,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    avoided_edges: Vec<FeatureRef>,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
 }
@@ -362,9 +438,10 @@ pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
 }
 
 /// `suregrasp diagram KIND PART [--mu X | --mu-min A --mu-max B] [--u-phi D] [--u-ori D]
-/// [--u-delta D] [--svg FILE] [--json FILE]`.
+/// [--u-delta D] [--avoid-edge K]... [--svg FILE] [--json FILE]`.
 pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     check_uncertainty_flags(&a.u)?;
+    let asked = parse_edges(&a.avoid_edge)?;
     if let (Some(s), Some(j)) = (&a.svg, &a.json) {
         if s == j || same_file(s, j) {
             return Err(bad(format!(
@@ -383,17 +460,21 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
             }
         }
     }
-    let (part, u) = load(&a.part, &a.u)?;
-    let diagram = compute_under(a.kind, &part, &u);
+    let loaded = load(&a.part, &a.u)?;
+    let avoid = avoid_edges(&a.part, &loaded, &asked, &a.avoid_edge)?;
+    let Loaded { part, u, .. } = loaded;
+    let diagram = compute_under(a.kind, &part, &u, &avoid);
     if a.svg.is_none() && a.json.is_none() {
-        for line in summary(&part, &diagram, &u) {
+        for line in summary(&part, &diagram, &u, &avoid) {
             out.line(&line)?;
         }
         return Ok(ExitCode::SUCCESS);
     }
     let nominal;
     let g = if uncertain(&part, &u) {
-        nominal = compute(a.kind, &nominal_part(&part, &u));
+        // The faint nominal diagram beneath avoids the same edges (as `plan` draws it).
+        let n = nominal_part(&part, &u);
+        nominal = compute_under(a.kind, &n, &Uncertainty::exact(n.mu()), &avoid);
         Some(Guaranteed {
             u: &u,
             nominal: &nominal,
@@ -402,7 +483,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     } else {
         None
     };
-    let (svg, json) = documents(&part, &diagram, g.as_ref(), &[])?;
+    let (svg, json) = documents(&part, &diagram, g.as_ref(), &avoided_refs(&part, &avoid))?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push((p.clone(), svg));
@@ -430,7 +511,7 @@ fn delta_ranges(region: &Region) -> Vec<(f64, f64)> {
 }
 
 /// The human summary of a diagram, one string per line.
-fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty) -> Vec<String> {
+fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty, avoid: &[usize]) -> Vec<String> {
     let mut lines = if uncertain(part, u) {
         vec![
             format!(
@@ -454,6 +535,21 @@ fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty) -> Vec<String> {
             diagram.regions.len()
         )]
     };
+    if !avoid.is_empty() {
+        let it = if avoid.len() == 1 { "it" } else { "them" };
+        lines.push(if diagram.kind == DiagramKind::PushStability {
+            // The push phase of the grasp diagrams: the second jaw may close at any moment.
+            format!(
+                "  untouchable: {}; no push below turns the part through an orientation where either jaw lies flat on {it}",
+                edges_text(part, avoid)
+            )
+        } else {
+            format!(
+                "  untouchable: {}; no move below lies a finger flat on {it} while pushing, squeezing or in the final grasp",
+                edges_text(part, avoid)
+            )
+        });
+    }
     for r in &diagram.regions {
         let ranges = delta_ranges(&r.region)
             .iter()
@@ -486,14 +582,18 @@ fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty) -> Vec<String> {
 }
 
 /// `suregrasp query PART --motion push --phi DEG --delta DEG [--mu X | --mu-min A --mu-max B]
-/// [--u-phi D] [--u-ori D] [--u-delta D]`.
+/// [--u-phi D] [--u-ori D] [--u-delta D] [--avoid-edge K]...`.
 ///
 /// Under uncertainty the move is located in the guaranteed diagram, so `guaranteed` accounts
-/// for all of it and `margin_deg` is the extra uncertainty the move still absorbs.
+/// for all of it and `margin_deg` is the extra uncertainty the move still absorbs. With
+/// untouchable edges it is located in the diagram that avoids them.
 pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let phi = check_angle("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
-    let (part, u) = load(&a.part, &a.u)?;
+    let asked = parse_edges(&a.avoid_edge)?;
+    let loaded = load(&a.part, &a.u)?;
+    let avoid = avoid_edges(&a.part, &loaded, &asked, &a.avoid_edge)?;
+    let Loaded { part, u, .. } = loaded;
     let (name, kind) = match a.motion {
         Motion::Push => ("push", DiagramKindArg::PushStability),
         Motion::Squeeze => ("squeeze", DiagramKindArg::SqueezeGrasp),
@@ -501,9 +601,10 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
         Motion::Offset2 => ("offset2", DiagramKindArg::OffsetGraspPlane2),
         Motion::PushGrasp => ("push-grasp", DiagramKindArg::PushGrasp),
     };
-    let diagram = compute_under(kind, &part, &u);
+    let diagram = compute_under(kind, &part, &u, &avoid);
     let doc = QueryDoc {
         report: report::query(&part, &diagram, name, phi, delta),
+        avoided_edges: avoided_refs(&part, &avoid),
         uncertainty: uncertain(&part, &u).then_some(u),
     };
     let line = serde_json::to_string(&doc).context("cannot serialize the answer")?;
@@ -519,8 +620,12 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     let mut total = 0;
     for e in EXAMPLES {
         match build(&examples::label(e), e.name, e.text, None) {
-            Ok((part, u)) => {
-                let (f, t) = plan_part(&part, &u, &a.out, &Files::all(part.name()), out)?;
+            Ok((part, u, avoid)) => {
+                let files = Files {
+                    avoid,
+                    ..Files::all(part.name())
+                };
+                let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
                 failed += f;
                 total += t;
             }
@@ -539,7 +644,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         e.text,
         Some([FIGURE3.mu_min, FIGURE3.mu_max]),
     ) {
-        Ok((part, _)) => {
+        Ok((part, _, avoid)) => {
             let u = FIGURE3;
             out.line(&format!(
                 "{} under the uncertainty of Brost's Figure 3:",
@@ -548,6 +653,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             let files = Files {
                 stem: format!("{}-figure3", part.name()),
                 kinds: Some(&[DiagramKind::SqueezeGrasp]),
+                avoid,
                 ..Files::all(part.name())
             };
             let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
@@ -567,11 +673,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
 /// [--u-delta D] [--avoid-edge K]... [--json FILE]`.
 pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     // The edge numbers' syntax is checked before the part file is read; their range after.
-    let asked = a
-        .avoid_edge
-        .iter()
-        .map(|k| parse_edge(k))
-        .collect::<Result<Vec<usize>>>()?;
+    let asked = parse_edges(&a.avoid_edge)?;
     if let Some(j) = &a.json {
         if same_file(j, &a.part) {
             return Err(bad(format!(
@@ -580,18 +682,9 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
             )));
         }
     }
-    let (part, u) = load(&a.part, &a.u)?;
-    let mut avoid = Vec::new();
-    for (k, text) in asked.iter().zip(&a.avoid_edge) {
-        if *k > part.len() {
-            return Err(bad(format!(
-                "--avoid-edge {text}: {} has no edge e{k}: its edges are e1 to e{} (numbered as in the outputs: e1 the longest, counter-clockwise)",
-                a.part.display(),
-                part.len()
-            )));
-        }
-        avoid.push(k - 1);
-    }
+    let loaded = load(&a.part, &a.u)?;
+    let avoid = avoid_edges(&a.part, &loaded, &asked, &a.avoid_edge)?;
+    let Loaded { part, u, .. } = loaded;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
     let files = Files {
@@ -684,11 +777,7 @@ fn plan_part(
     } else {
         (plan_under(part, u)?, None)
     };
-    let avoided: Vec<FeatureRef> = p
-        .avoided
-        .iter()
-        .map(|&k| FeatureRef::edge_of(part, k))
-        .collect();
+    let avoided = avoided_refs(part, &p.avoided);
     let (mut failed, mut total) = (0, 0);
     for (i, d) in p.diagrams.iter().enumerate() {
         if files.kinds.is_some_and(|k| !k.contains(&d.kind)) {

@@ -138,6 +138,12 @@ pub struct DiagramArgs {
     pub part: PathBuf,
     #[command(flatten)]
     pub u: UncertaintyArgs,
+    /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
+    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
+    /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
+    /// file's "avoid_edges".
+    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    pub avoid_edge: Vec<String>,
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -162,6 +168,12 @@ pub struct QueryArgs {
     pub delta: f64,
     #[command(flatten)]
     pub u: UncertaintyArgs,
+    /// Make edge eK untouchable (e.g. wet glue): the move may not lie a finger flat on it while
+    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
+    /// `e2`, as the outputs name edges); repeat the flag for several edges. A move that would touch one is not guaranteed. Adds to the part
+    /// file's "avoid_edges".
+    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    pub avoid_edge: Vec<String>,
 }
 
 #[derive(Args, Debug)]
@@ -175,7 +187,8 @@ pub struct PlanArgs {
     pub u: UncertaintyArgs,
     /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
-    /// `e2`, as the outputs name edges); repeat the flag for several edges.
+    /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
+    /// file's "avoid_edges".
     #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
     pub avoid_edge: Vec<String>,
     /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,

@@ -15,6 +15,10 @@
 //! * `uncertainty` (optional): `{"phi": D, "ori": D, "delta": D}`, the +- bounds in degrees of
 //!   the gripper orientation, the part orientation and the motion direction; each field
 //!   optional (default 0).
+//! * `avoid_edges` (optional): a list of untouchable edges (Section VII, e.g. wet glue), as the
+//!   paper's 1-based edge numbers the outputs use (`e1` the longest, counter-clockwise): `[1, 3]`.
+//!   Each must be an integer from 1 to the part's number of edges (after the hull is taken);
+//!   repeats are allowed and count once. The command line's `--avoid-edge` adds to the list.
 //!
 //! `null` for an optional field (or an optional field of `uncertainty`) is the same as leaving
 //! it out. Unknown and repeated fields are errors, inside `mu` and `uncertainty` too. Whether
@@ -32,7 +36,14 @@ use suregrasp_core::part::{Part, PartError, PartWarning};
 use suregrasp_core::uncertainty::Uncertainty;
 
 /// The fields a part file may have, in the order they are documented.
-pub const FIELDS: [&str; 5] = ["name", "vertices", "cof", "mu", "uncertainty"];
+pub const FIELDS: [&str; 6] = [
+    "name",
+    "vertices",
+    "cof",
+    "mu",
+    "uncertainty",
+    "avoid_edges",
+];
 
 /// The fields of the `uncertainty` object, in the order they are documented.
 pub const UNCERTAINTY_FIELDS: [&str; 3] = ["phi", "ori", "delta"];
@@ -43,10 +54,24 @@ pub const MU_FIELDS: [&str; 2] = ["min", "max"];
 /// The interval form of `mu`, as messages show it.
 const MU_INTERVAL: &str = r#"{"min": a, "max": b}"#;
 
-/// A validated part file: the part (built with the lowest friction coefficient), the
-/// uncertainty it states (its friction interval, after any override, and its angle bounds,
-/// zero when absent) and the warnings about its outline.
-pub type Parsed = (Part, Uncertainty, Vec<PartWarning>);
+/// A validated part file.
+#[derive(Debug)]
+pub struct Parsed {
+    /// The part, built with the lowest friction coefficient.
+    pub part: Part,
+    /// The uncertainty the file states: its friction interval (after any override) and its
+    /// angle bounds, zero when absent.
+    pub u: Uncertainty,
+    /// The warnings about its outline.
+    pub warnings: Vec<PartWarning>,
+    /// The file's untouchable edges (`avoid_edges`), 0-based, in the file's order (repeats
+    /// kept); empty when absent.
+    pub avoid_edges: Vec<usize>,
+}
+
+/// What an edge number is, as messages say it.
+const EDGE_NUMBER: &str =
+    "an edge number K >= 1 (the paper's e1..en, as the outputs name edges: e1 the longest, counter-clockwise)";
 
 /// Parse and validate the text of a part file.
 ///
@@ -92,7 +117,7 @@ pub fn parse(
             return Err(fail(
                 Some(key),
                 format!(
-                    "unknown field{hint}; a part file has the fields \"name\", \"vertices\", \"cof\", \"mu\" and \"uncertainty\""
+                    "unknown field{hint}; a part file has the fields \"name\", \"vertices\", \"cof\", \"mu\", \"uncertainty\" and \"avoid_edges\""
                 ),
             ));
         }
@@ -251,6 +276,34 @@ pub fn parse(
             ))
         }
     }
+    // The untouchable edges' form now; their range once the part (its hull) is known.
+    let mut avoid: Vec<(String, u64)> = Vec::new();
+    match present("avoid_edges") {
+        None => {}
+        Some(Value::Array(items)) => {
+            for (i, item) in items.iter().enumerate() {
+                let field = format!("avoid_edges[{i}]");
+                match item.as_u64() {
+                    Some(k) if k >= 1 => avoid.push((field, k)),
+                    _ => {
+                        return Err(fail(
+                            Some(&field),
+                            format!("expected {EDGE_NUMBER}, found {}", describe(item)),
+                        ))
+                    }
+                }
+            }
+        }
+        Some(v) => {
+            return Err(fail(
+                Some("avoid_edges"),
+                format!(
+                    "expected a list of edge numbers such as [1, 3] (the paper's 1-based e1..en, as the outputs name edges), found {}",
+                    describe(v)
+                ),
+            ))
+        }
+    }
     let mu = mu_min;
 
     let (part, warnings) = Part::new(&name, &vertices, cof, mu).map_err(|e| {
@@ -260,7 +313,27 @@ pub fn parse(
         };
         fail(Some(&field), e.to_string())
     })?;
-    Ok((part, u, warnings))
+    let mut avoid_edges = Vec::with_capacity(avoid.len());
+    for (field, k) in avoid {
+        match usize::try_from(k) {
+            Ok(k) if k <= part.len() => avoid_edges.push(k - 1),
+            _ => {
+                return Err(fail(
+                    Some(&field),
+                    format!(
+                        "the part has no edge e{k}: its edges are e1 to e{} (numbered as in the outputs: e1 the longest, counter-clockwise)",
+                        part.len()
+                    ),
+                ))
+            }
+        }
+    }
+    Ok(Parsed {
+        part,
+        u,
+        warnings,
+        avoid_edges,
+    })
 }
 
 /// The angle bound `key` (`phi`, `ori` or `delta`) of `u`.
@@ -520,7 +593,7 @@ mod tests {
 
     #[test]
     fn interval_mu_and_uncertainty() {
-        let (p, u, _) = parse(
+        let Parsed { part: p, u, .. } = parse(
             "p.json",
             "p",
             &format!(
@@ -541,10 +614,12 @@ mod tests {
             }
         );
         // A plain mu and no uncertainty: exact.
-        let (_, u, _) = parse("p.json", "p", &format!(r#"{{{TRI}, "mu": 0.3}}"#), None).unwrap();
+        let u = parse("p.json", "p", &format!(r#"{{{TRI}, "mu": 0.3}}"#), None)
+            .unwrap()
+            .u;
         assert_eq!(u, Uncertainty::exact(0.3));
         // An override replaces the interval, which must still be valid.
-        let (p, u, _) = parse(
+        let Parsed { part: p, u, .. } = parse(
             "p.json",
             "p",
             &format!(r#"{{{TRI}, "mu": {{"min": 0.1, "max": 0.2}}}}"#),
@@ -609,6 +684,51 @@ mod tests {
     }
 
     #[test]
+    fn avoid_edges_are_one_based_and_checked_against_the_hull() {
+        let parsed = |extra: &str| {
+            parse(
+                "p.json",
+                "p",
+                &format!(r#"{{{TRI}, "mu": 0.2, {extra}}}"#),
+                None,
+            )
+        };
+        // 1-based in the file, 0-based after; order and repeats kept (the planner dedups).
+        let p = parsed(r#""avoid_edges": [3, 1, 3]"#).unwrap();
+        assert_eq!(p.avoid_edges, [2, 0, 2]);
+        assert!(parsed(r#""avoid_edges": []"#)
+            .unwrap()
+            .avoid_edges
+            .is_empty());
+        for (text, expect) in [
+            (r#""avoid_edges": [1, 4]"#, "p.json: field \"avoid_edges[1]\": the part has no edge e4: its edges are e1 to e3"),
+            (r#""avoid_edges": [0]"#, "field \"avoid_edges[0]\": expected an edge number K >= 1 (the paper's e1..en, as the outputs name edges: e1 the longest, counter-clockwise), found the number 0"),
+            (r#""avoid_edges": [2, -1]"#, "field \"avoid_edges[1]\": expected an edge number K >= 1"),
+            (r#""avoid_edges": [1.5]"#, "found the number 1.5"),
+            (r#""avoid_edges": ["e2"]"#, "field \"avoid_edges[0]\": expected an edge number K >= 1 (the paper's e1..en, as the outputs name edges: e1 the longest, counter-clockwise), found the string \"e2\""),
+            (r#""avoid_edges": 2"#, "field \"avoid_edges\": expected a list of edge numbers such as [1, 3]"),
+            (r#""avoid_edges": [18446744073709551616]"#, "field \"avoid_edges[0]\": expected an edge number"),
+            (r#""avoid_edge": [1]"#, "field \"avoid_edge\": unknown field (did you mean \"avoid_edges\"?)"),
+        ] {
+            let e = parsed(text).unwrap_err().0;
+            assert!(e.contains(expect), "{text}: {e}");
+        }
+        // A vertex inside the hull is dropped: the square has four edges, not five.
+        let e = parse(
+            "q.json",
+            "q",
+            r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]], "mu": 0.2, "avoid_edges": [5]}"#,
+            None,
+        )
+        .unwrap_err()
+        .0;
+        assert!(
+            e.contains("field \"avoid_edges[0]\": the part has no edge e5: its edges are e1 to e4"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn suggestions_for_typos() {
         assert_eq!(suggest("vertex"), Some("vertices"));
         assert_eq!(suggest("MU"), Some("mu"));
@@ -624,13 +744,19 @@ mod tests {
 
     #[test]
     fn defaults_and_override() {
-        let (p, _, w) = parse(
+        let Parsed {
+            part: p,
+            warnings: w,
+            avoid_edges,
+            ..
+        } = parse(
             "x.json",
             "stem",
-            r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]], "cof": null}"#,
+            r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]], "cof": null, "avoid_edges": null}"#,
             Some([0.5, 0.5]),
         )
         .unwrap();
+        assert!(avoid_edges.is_empty());
         assert!(w.is_empty());
         assert_eq!(p.name(), "stem");
         assert_eq!(p.cof(), [1.0, 1.0]);
