@@ -125,8 +125,13 @@ pub struct Settings {
     /// Offset squeezes: the second finger enters this far from the part (part diameters,
     /// 0.002), so it touches almost at once.
     pub second_gap: f64,
-    /// Two fingers sunk this far into the part together (part diameters, 0.003) clamp it:
-    /// see [`squeeze`].
+    /// Two fingers sunk this far into the part together (part diameters, 0.03: 3 mm on the
+    /// 10 cm part) clamp it: see [`squeeze`]. The depth stands for the squeezing force (the
+    /// fingers are kinematic), and the analysis assumes that force dominates the table's
+    /// friction: at 0.003 a square squeezed up to 3 degrees outside its (V-V) avoidance region
+    /// read as wedged (it slips only slowly there, against the table), more so on a grippy
+    /// table; at 0.03 the simulated wedge boundary sits within 0.5 degrees of `phi_s +- alpha`
+    /// for table mu 0.2 to 0.8 (`examples/clamp_probe.rs`).
     pub clamp_depth: f64,
     /// Time a part that seems clamped is held with the fingers stopped, to see that it stays
     /// touching both and still, before the outcome is read, seconds (0.1).
@@ -134,8 +139,10 @@ pub struct Settings {
     /// Closing speed of each finger once both touch, m/s (0.005: slow enough that the part,
     /// with its inflated yaw inertia, turns with the fingers instead of lagging into them).
     pub squeeze_speed: f64,
-    /// An edge within this angle of a finger's face (degrees, 0.5) lies flat on it at the end
-    /// of a squeeze.
+    /// An edge within this angle of a finger's face (degrees, 1) lies flat on it at the end
+    /// of a squeeze. (With the deep clamp a part can be held a few tenths of a degree short of
+    /// flat: the fingers' penetration, not a wedge, stops the last turn; 0.5 read three such
+    /// grasps of the square, 20 degrees inside their regions, as wedges.)
     pub flat_tol_deg: f64,
     /// Closing of the fingers after both touch beyond which a squeeze gives up unclamped
     /// (part diameters, 1).
@@ -165,10 +172,10 @@ impl Default for Settings {
             still_deg: 0.05,
             touch_tol: 0.002,
             second_gap: 0.002,
-            clamp_depth: 0.003,
+            clamp_depth: 0.03,
             hold_s: 0.1,
             squeeze_speed: 0.005,
-            flat_tol_deg: 0.5,
+            flat_tol_deg: 1.0,
             squeeze_limit: 1.0,
         }
     }
