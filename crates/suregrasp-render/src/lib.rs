@@ -40,6 +40,10 @@
 //! * The push-grasp diagram carries no seek lines of its own; they are added from the part's
 //!   seek/avoidance analysis (exact, like everything else).
 //!
+//! * **Untouchable edges** (Section VII, [`Options::avoid`]): thick, dashed in a warning
+//!   colour over a pale band, in the part drawing and in every final-configuration sketch, and
+//!   named in a legend row `untouchable: e2 (input 1-2)`. Without any, nothing is added.
+//!
 //! [`guaranteed_svg`] draws a diagram guaranteed under uncertainty (Figures 3, 59-61) the same
 //! way, over the nominal diagram drawn faintly (class `nominal`), with the chosen move and its
 //! uncertainty rectangle (class `chosen`) and legend rows explaining both
@@ -59,7 +63,9 @@
 //! `edge-label`, `band-label`, `part-edge`, `part-edge-label`, `part-vertex-label`, `cof`; on
 //! squeezing diagrams also `axis-right`, `axis-top`, `edge-extension`, `grasp-sketch` (with
 //! `data-label`), `finger` (with `data-plane`), `contact` (with `data-feature`,
-//! `data-plane`), `sketch-label` and `empty-note`.
+//! `data-plane`), `sketch-label` and `empty-note`; with untouchable edges
+//! ([`Options::avoid`], [`diagram_svg_with`]) also `untouchable-edge` (with `data-edge`) and
+//! `untouchable-legend`.
 //!
 //! # Example
 //!
@@ -78,7 +84,7 @@ mod shrunk;
 mod squeezing;
 mod style;
 
-pub use shrunk::{guaranteed_svg, guaranteed_svg_with_caption};
+pub use shrunk::{guaranteed_svg, guaranteed_svg_with, guaranteed_svg_with_caption};
 
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -158,7 +164,52 @@ fn screen(p: [f64; 2]) -> [f64; 2] {
 /// (delta 0-180 across, phi 0-360 up) with the part drawn beside it; squeezing diagrams also
 /// get plane #2's axes and a sketch of every grasp's final configuration.
 pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
-    compose(part, diagram, None)
+    diagram_svg_with(part, diagram, &Options::default())
+}
+
+/// What a drawing marks besides the diagram itself. The default marks nothing and draws
+/// exactly what [`diagram_svg`] and [`guaranteed_svg`] draw.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Options<'a> {
+    /// Untouchable edges (Section VII, e.g. wet glue), 0-based as [`Part`] numbers them (`0`
+    /// is `e1`); indices past the part's last edge are ignored. Each is drawn thick, dashed in
+    /// a warning colour (class `untouchable-edge`, with `data-edge`) in the part drawing and in
+    /// the final-configuration sketches, and named in a legend row (class
+    /// `untouchable-legend`): `untouchable: e2 (input 1-2)`. The diagram itself is not changed:
+    /// pass the diagram that avoids them (`grasp::Analysis::avoiding`).
+    pub avoid: &'a [usize],
+}
+
+/// [`diagram_svg`] with the marks of `options`.
+///
+/// # Example
+///
+/// ```
+/// use suregrasp_core::{grasp::squeeze_grasp, part::Part};
+/// use suregrasp_render::{diagram_svg_with, Options};
+/// let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+///     .unwrap();
+/// let d = squeeze_grasp(&tri); // in practice: the diagram that avoids edge e2
+/// let svg = diagram_svg_with(&tri, &d, &Options { avoid: &[1] });
+/// assert!(svg.contains("class=\"untouchable-edge\" data-edge=\"e2\""));
+/// assert!(svg.contains("untouchable: e2 (input "));
+/// assert_eq!(diagram_svg_with(&tri, &d, &Options::default()), suregrasp_render::diagram_svg(&tri, &d));
+/// ```
+pub fn diagram_svg_with(part: &Part, diagram: &Diagram, options: &Options) -> String {
+    compose(part, diagram, None, options)
+}
+
+/// The untouchable edges of `options` that `part` has, ascending, without repeats.
+fn untouchable(part: &Part, options: &Options) -> Vec<usize> {
+    let mut v: Vec<usize> = options
+        .avoid
+        .iter()
+        .copied()
+        .filter(|&k| k < part.len())
+        .collect();
+    v.sort_unstable();
+    v.dedup();
+    v
 }
 
 /// What a drawing adds to the plain diagram drawing (the guaranteed diagrams of `shrunk.rs`).
@@ -204,9 +255,10 @@ fn drawn_boundaries(diagram: &Diagram, palette: &Palette) -> Vec<Boundary> {
     drawn
 }
 
-/// The drawing of `diagram`, with `overlay`'s additions if any.
-fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>) -> String {
+/// The drawing of `diagram`, with `overlay`'s additions if any and the marks of `options`.
+fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>, options: &Options) -> String {
     let n = part.len();
+    let avoid = untouchable(part, options);
     let labelled = n <= MAX_LABELLED_FEATURES;
     let squeezing = diagram.kind != DiagramKind::PushStability;
     let palette = Palette::new(part, squeezing);
@@ -256,6 +308,7 @@ fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>) -> String 
             part,
             diagram,
             &palette,
+            &avoid,
             [SQ_PANEL_X, PANEL_Y + SQ_PART_H + 12.0, PANEL_W],
         );
         let (legend, bottom) = squeezing::legend(diagram, SQ_PANEL_X, bottom + 26.0);
@@ -265,6 +318,7 @@ fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>) -> String 
                 &palette.edges,
                 &stable,
                 labelled,
+                &avoid,
                 part_box,
             ))
             .add(sketches)
@@ -286,11 +340,19 @@ fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>) -> String 
                 &palette.edges,
                 &stable,
                 labelled,
+                &avoid,
                 part_box,
             ))
             .add(legend);
         (WIDTH, HEIGHT, side, PANEL_X, bottom)
     };
+    let mut legend_bottom = legend_bottom;
+    if !avoid.is_empty() {
+        let (rows, bottom) = untouchable_legend(part, &avoid, legend_x, legend_bottom + 20.0);
+        side = side.add(rows);
+        height = height.max(bottom + 16.0);
+        legend_bottom = bottom;
+    }
     if let Some(o) = overlay {
         let (extra, bottom) = (o.legend)(legend_x, legend_bottom + 20.0);
         side = side.add(extra);
@@ -880,12 +942,13 @@ fn unit(v: [f64; 2]) -> [f64; 2] {
     }
 }
 
-/// The part in the box `[x, y, w, h]`.
+/// The part in the box `[x, y, w, h]`, its untouchable edges (`avoid`) marked.
 fn part_panel(
     part: &Part,
     colours: &[EdgeColour],
     stable: &HashSet<usize>,
     labelled: bool,
+    avoid: &[usize],
     panel: [f64; 4],
 ) -> Group {
     let n = part.len();
@@ -964,6 +1027,9 @@ fn part_panel(
                 .set("stroke-linecap", "round"),
         );
     }
+    for &k in avoid {
+        g = g.add(untouchable_mark(part, k, vs[k], vs[(k + 1) % n], 1.0));
+    }
     for k in (0..n).filter(|&k| labelled || k == 0) {
         let (a, b) = (vs[k], vs[(k + 1) % n]);
         // Without per-vertex labels, e1's label also says where the numbering starts.
@@ -989,7 +1055,9 @@ fn part_panel(
                     .set("stroke-width", 0.8),
             );
         }
-        let colour = if stable.contains(&k) {
+        let colour = if avoid.contains(&k) {
+            style::UNTOUCHABLE_TEXT
+        } else if stable.contains(&k) {
             colours[k].text.as_str()
         } else {
             NEUTRAL_TEXT
@@ -1077,6 +1145,92 @@ fn part_panel(
             )
             .add(text(c[0] + 8.0, c[1] - 6.0, "COF", SMALL_SIZE, "start")),
     )
+}
+
+/// `e2 (input 1-2)`: an edge's paper name and its ends' input indices, as the CLI prints it.
+fn edge_with_input(part: &Part, k: usize) -> String {
+    let [i, j] = part.edge_input(k);
+    format!("e{} (input {i}-{j})", Part::edge_label(k))
+}
+
+/// The mark of untouchable edge `k` drawn from `a` to `b` (screen), `scale` times the part
+/// drawing's size: a wide pale band in the warning colour under a thick dashed line.
+fn untouchable_mark(part: &Part, k: usize, a: [f64; 2], b: [f64; 2], scale: f64) -> Group {
+    let line = || {
+        Line::new()
+            .set("x1", num(a[0]))
+            .set("y1", num(a[1]))
+            .set("x2", num(b[0]))
+            .set("y2", num(b[1]))
+    };
+    Group::new()
+        .set("class", "untouchable-edge")
+        .set("data-edge", format!("e{}", Part::edge_label(k)))
+        .add(Title::new(format!(
+            "untouchable: {} (no finger may lie flat on it)",
+            edge_with_input(part, k)
+        )))
+        .add(
+            line()
+                .set("stroke", style::UNTOUCHABLE_BAND)
+                .set("stroke-width", num(9.0 * scale))
+                .set("stroke-linecap", "round"),
+        )
+        .add(
+            line()
+                .set("stroke", style::UNTOUCHABLE)
+                .set("stroke-width", num(3.4 * scale))
+                .set(
+                    "stroke-dasharray",
+                    format!("{} {}", num(6.0 * scale), num(3.5 * scale)),
+                )
+                .set("stroke-linecap", "butt"),
+        )
+}
+
+/// The legend rows naming the untouchable edges `avoid` (not empty), from `[x, top]`; returns
+/// them and their bottom.
+fn untouchable_legend(part: &Part, avoid: &[usize], x: f64, top: f64) -> (Group, f64) {
+    let x = x + 10.0;
+    let mut g = Group::new().set("class", "untouchable-legend");
+    let mut d = String::new();
+    segment_d(&mut d, [x + 3.0, top], [x + 31.0, top]);
+    let sample = |width: f64, stroke: &str| {
+        Path::new()
+            .set("d", d.clone())
+            .set("fill", "none")
+            .set("stroke", stroke.to_string())
+            .set("stroke-width", width)
+    };
+    g = g
+        .add(sample(9.0, style::UNTOUCHABLE_BAND).set("stroke-linecap", "round"))
+        .add(sample(3.4, style::UNTOUCHABLE).set("stroke-dasharray", "6 3.5"));
+    // Two edges a line, so the row fits the panel.
+    let names: Vec<String> = avoid.iter().map(|&k| edge_with_input(part, k)).collect();
+    let mut y = top;
+    for (i, chunk) in names.chunks(2).enumerate() {
+        let head = if i == 0 { "untouchable: " } else { "" };
+        let tail = if (i + 1) * 2 < names.len() { "," } else { "" };
+        g = g.add(
+            text(
+                x + 44.0,
+                y + 0.35 * 11.0,
+                &format!("{head}{}{tail}", chunk.join(", ")),
+                11.0,
+                "start",
+            )
+            .set("fill", style::UNTOUCHABLE_TEXT),
+        );
+        y += 15.0;
+    }
+    let note = "no move may lie a finger flat on it (Section VII).";
+    let note = if avoid.len() == 1 {
+        note.to_string()
+    } else {
+        note.replace(" it ", " them ")
+    };
+    g = g.add(text(x, y + 4.0, &note, 10.5, "start").set("fill", "#444444"));
+    (g, y + 4.0)
 }
 
 /// Line styles, explained; returns the legend and its bottom.

@@ -16,7 +16,8 @@ use suregrasp_core::part::Part;
 use crate::squeezing::Palette;
 use crate::style::{edge_colour, num};
 use crate::{
-    boundaries, compose, drawn_boundaries, part_name, polygon_d, regions, screen, text, Overlay,
+    boundaries, compose, drawn_boundaries, part_name, polygon_d, regions, screen, text, Options,
+    Overlay,
 };
 
 /// Opacity of the nominal diagram under the guaranteed one.
@@ -62,6 +63,38 @@ pub fn guaranteed_svg_with_caption(
     chosen: Option<([f64; 2], [f64; 2])>,
     caption: &str,
 ) -> String {
+    guaranteed_svg_with(
+        part,
+        nominal,
+        guaranteed,
+        chosen,
+        caption,
+        &Options::default(),
+    )
+}
+
+/// [`guaranteed_svg_with_caption`] with the marks of `options` (the untouchable edges, as in
+/// [`diagram_svg_with`](crate::diagram_svg_with)).
+///
+/// # Example
+///
+/// ```
+/// use suregrasp_core::{grasp::push_grasp, part::Part};
+/// use suregrasp_render::{guaranteed_svg_with, Options};
+/// let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+///     .unwrap();
+/// let d = push_grasp(&tri);
+/// let svg = guaranteed_svg_with(&tri, &d, &d, None, "", &Options { avoid: &[0, 2] });
+/// assert!(svg.contains("untouchable: e1 (input "));
+/// ```
+pub fn guaranteed_svg_with(
+    part: &Part,
+    nominal: &Diagram,
+    guaranteed: &Diagram,
+    chosen: Option<([f64; 2], [f64; 2])>,
+    caption: &str,
+    options: &Options,
+) -> String {
     let squeezing = guaranteed.kind != suregrasp_core::diagram::DiagramKind::PushStability;
     let palette = Palette::new(part, squeezing);
     let under = Group::new()
@@ -83,7 +116,7 @@ pub fn guaranteed_svg_with_caption(
         over,
         legend: Box::new(legend),
     };
-    compose(part, guaranteed, Some(&overlay))
+    compose(part, guaranteed, Some(&overlay), options)
 }
 
 /// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across

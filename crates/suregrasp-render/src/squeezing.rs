@@ -244,6 +244,7 @@ pub(crate) fn sketches(
     part: &Part,
     diagram: &Diagram,
     palette: &Palette,
+    avoid: &[usize],
     at: [f64; 3],
 ) -> (Group, f64) {
     let [x, top, w] = at;
@@ -286,14 +287,15 @@ pub(crate) fn sketches(
             ch,
         ];
         bottom = bottom.max(cell[1] + ch);
-        g = g.add(sketch(part, gr, cell));
+        g = g.add(sketch(part, gr, avoid, cell));
     }
     (g, bottom)
 }
 
 /// One final configuration in the cell `[x, y, w, h]`: the part in the grasp's orientation
-/// between the two fingers, with its contact features highlighted.
-fn sketch(part: &Part, gr: &Grasp, cell: [f64; 4]) -> Group {
+/// between the two fingers, with its contact features highlighted and its untouchable edges
+/// (`avoid`) marked.
+fn sketch(part: &Part, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
     let [x, y, w, h] = cell;
     let name = label_name(gr.label);
     let mut g = Group::new()
@@ -405,8 +407,17 @@ fn sketch(part: &Part, gr: &Grasp, cell: [f64; 4]) -> Group {
             .set("stroke-width", 1.1)
             .set("stroke-linejoin", "round"),
     );
-    // The contacts, and their names outside the fingers.
     let n = pts.len();
+    for &k in avoid {
+        g = g.add(crate::untouchable_mark(
+            part,
+            k,
+            pts[k],
+            pts[(k + 1) % n],
+            0.6,
+        ));
+    }
+    // The contacts, and their names outside the fingers.
     for (plane, f) in [(1, gr.plane1), (2, gr.plane2)] {
         match f {
             Feature::Edge(k) => {

@@ -11,6 +11,11 @@ pub const NEUTRAL_TEXT: &str = "#333333";
 /// Background and hatch lines of an avoidance region (squeezing wedges, Figure 41/42).
 pub const AVOID_BACKGROUND: &str = "#ffffff";
 pub const AVOID_HATCH: &str = "#555555";
+/// Untouchable edges (Section VII): the dashed line, the pale band beneath it and the legend
+/// text (a warning red-orange, unlike any edge colour's shades).
+pub const UNTOUCHABLE: &str = "#d9480f";
+pub const UNTOUCHABLE_BAND: &str = "#ffd8a8";
+pub const UNTOUCHABLE_TEXT: &str = "#a33206";
 /// The fingers (squeezing planes) in the final-configuration sketches.
 pub const FINGER: &str = "#4a4a4a";
 
