@@ -401,27 +401,30 @@ struct Guaranteed<'a> {
     chosen: Option<[f64; 2]>,
 }
 
-/// The SVG and JSON documents of a diagram; `g` when it is the guaranteed diagram under a
+/// The SVG and JSON documents of a diagram avoiding the untouchable edges `avoid` (0-based;
+/// the SVG marks them, the JSON lists them); `g` when it is the guaranteed diagram under a
 /// non-exact uncertainty.
 fn documents(
     part: &Part,
     diagram: &Diagram,
     g: Option<&Guaranteed>,
-    avoided_edges: &[FeatureRef],
+    avoid: &[usize],
 ) -> Result<(String, String)> {
+    let options = suregrasp_render::Options { avoid };
     let svg = match g {
-        None => suregrasp_render::diagram_svg(part, diagram),
-        Some(g) => suregrasp_render::guaranteed_svg_with_caption(
+        None => suregrasp_render::diagram_svg_with(part, diagram, &options),
+        Some(g) => suregrasp_render::guaranteed_svg_with(
             part,
             g.nominal,
             diagram,
             g.chosen.map(|c| (c, [g.u.delta, g.u.phi_total()])),
             &svg_caption(g.u),
+            &options,
         ),
     };
     let doc = DiagramDoc {
         report: DiagramReport::new(part, diagram),
-        avoided_edges,
+        avoided_edges: &avoided_refs(part, avoid),
         uncertainty: g.map(|g| *g.u),
     };
     let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the diagram")?;
@@ -483,7 +486,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     } else {
         None
     };
-    let (svg, json) = documents(&part, &diagram, g.as_ref(), &avoided_refs(&part, &avoid))?;
+    let (svg, json) = documents(&part, &diagram, g.as_ref(), &avoid)?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push((p.clone(), svg));
@@ -777,7 +780,6 @@ fn plan_part(
     } else {
         (plan_under(part, u)?, None)
     };
-    let avoided = avoided_refs(part, &p.avoided);
     let (mut failed, mut total) = (0, 0);
     for (i, d) in p.diagrams.iter().enumerate() {
         if files.kinds.is_some_and(|k| !k.contains(&d.kind)) {
@@ -793,7 +795,7 @@ fn plan_part(
                 .and_then(|g| g.candidates.first())
                 .map(|c| [c.delta, c.phi]),
         });
-        let (svg, json) = documents(part, d, g.as_ref(), &avoided)?;
+        let (svg, json) = documents(part, d, g.as_ref(), &p.avoided)?;
         let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             total += 1;

@@ -1,5 +1,6 @@
 //! End-to-end tests of untouchable edges outside `plan`: `diagram --avoid-edge`, `query
-//! --avoid-edge`, the part file's `"avoid_edges"`, and the merge of the two.
+//! --avoid-edge`, the part file's `"avoid_edges"`, and the merge of the two; and how the SVG
+//! drawings (`plan`'s too) mark the edges.
 
 use serde_json::{json, Value};
 use std::fs;
@@ -126,6 +127,61 @@ fn diagram_avoiding_an_edge_is_the_diagram_plan_writes_and_holds_no_region_on_it
             "{kind}: the diagram's SVG is plan's"
         );
     }
+}
+
+#[test]
+fn svg_drawings_mark_the_untouchable_edges_exactly_when_there_are_any() {
+    let dir = tempfile::tempdir().unwrap();
+    // The part file's e3 and the flag's e2, with and without uncertainty.
+    let tri = triangle_with(dir.path(), "\"avoid_edges\": [3]");
+    let plain_tri = example("triangle");
+    for (name, u) in [("exact", &[][..]), ("uncertain", &["--u-phi", "3"][..])] {
+        let (with, plain) = (
+            dir.path().join(name),
+            dir.path().join(format!("{name}-plain")),
+        );
+        let mut args = vec!["plan", &tri, "--out", s(&with), "--avoid-edge", "2"];
+        args.extend_from_slice(u);
+        assert_eq!(run(&args).code, 0, "{name}");
+        let mut args = vec!["plan", &plain_tri, "--out", s(&plain)];
+        args.extend_from_slice(u);
+        assert_eq!(run(&args).code, 0, "{name}");
+        for kind in KINDS {
+            let svg = fs::read_to_string(with.join(format!("triangle-{kind}.svg"))).unwrap();
+            let row = "untouchable: e2 (input 1-2), e3 (input 2-0)";
+            assert!(svg.contains(row), "{name} {kind}");
+            for e in ["e2", "e3"] {
+                let mark = format!("class=\"untouchable-edge\" data-edge=\"{e}\"");
+                assert!(svg.contains(&mark), "{name} {kind}: {e}");
+            }
+            assert!(
+                !svg.contains("data-edge=\"e1\"><title>untouchable"),
+                "{kind}"
+            );
+            let svg = fs::read_to_string(plain.join(format!("triangle-{kind}.svg"))).unwrap();
+            assert!(!svg.contains("untouchable"), "{name} {kind}");
+        }
+    }
+    // `diagram` draws the same marks.
+    let out = dir.path().join("d.svg");
+    let r = run(&[
+        "diagram",
+        "squeeze-grasp",
+        &plain_tri,
+        "--avoid-edge",
+        "2",
+        "--svg",
+        s(&out),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let svg = fs::read_to_string(&out).unwrap();
+    assert!(svg.contains("\nuntouchable: e2 (input 1-2)\n</text>"));
+    assert!(svg.contains("class=\"untouchable-legend\""));
+    assert!(
+        svg.matches("class=\"untouchable-edge\" data-edge=\"e2\"")
+            .count()
+            >= 2
+    );
 }
 
 #[test]
