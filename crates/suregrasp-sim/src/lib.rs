@@ -133,6 +133,9 @@ pub struct Settings {
     /// table; at 0.03 the simulated wedge boundary sits within 0.5 degrees of `phi_s +- alpha`
     /// for table mu 0.2 to 0.8 (`examples/clamp_probe.rs`).
     pub clamp_depth: f64,
+    /// After the clamp the fingers open until they are sunk only this far (part diameters,
+    /// 0.003) and the part is held there: see [`squeeze`].
+    pub relax_depth: f64,
     /// Time a part that seems clamped is held with the fingers stopped, to see that it stays
     /// touching both and still, before the outcome is read, seconds (0.1).
     pub hold_s: f64,
@@ -140,9 +143,10 @@ pub struct Settings {
     /// with its inflated yaw inertia, turns with the fingers instead of lagging into them).
     pub squeeze_speed: f64,
     /// An edge within this angle of a finger's face (degrees, 1) lies flat on it at the end
-    /// of a squeeze. (With the deep clamp a part can be held a few tenths of a degree short of
-    /// flat: the fingers' penetration, not a wedge, stops the last turn; 0.5 read three such
-    /// grasps of the square, 20 degrees inside their regions, as wedges.)
+    /// of a squeeze. Near flat the squeeze's turning torque vanishes while the table's
+    /// friction torque does not, so a held part can stop a few tenths of a degree short of
+    /// flat (a real gripper's too); at 0.5 six grasps of the square and rectangle, 5 to 30
+    /// degrees inside their regions, ended 0.6-0.75 degrees short and read as wedges.
     pub flat_tol_deg: f64,
     /// Closing of the fingers after both touch beyond which a squeeze gives up unclamped
     /// (part diameters, 1).
@@ -173,6 +177,7 @@ impl Default for Settings {
             touch_tol: 0.002,
             second_gap: 0.002,
             clamp_depth: 0.03,
+            relax_depth: 0.003,
             hold_s: 0.1,
             squeeze_speed: 0.005,
             flat_tol_deg: 1.0,

@@ -33,7 +33,11 @@
 //! together they have sunk [`Settings::clamp_depth`] into it (the distance between the faces is
 //! that much less than the part's width at its current orientation). While the part still turns
 //! freely the solver keeps both contacts at the surface (penetration of a few hundredths of a
-//! millimetre), so the depth separates "turning" from "held" sharply. The fingers then stop and
+//! millimetre), so the depth separates "turning" from "held" sharply. The depth stands for the
+//! squeezing force, which the analysis takes to dominate the table's friction: the clamp is
+//! deep (3 mm on the 10 cm part) so that a part just outside a (V-V) avoidance region, which
+//! slips only slowly there, does slip out. The fingers then open to a light hold
+//! ([`Settings::relax_depth`]), so the deep penetration does not hold a grasp askew, stop, and
 //! the part is left [`Settings::hold_s`] to come to rest before the outcome is read:
 //!
 //! * [`End::Stable`]: clamped with an edge flat on at least one finger (a grasp, Figure 37);
@@ -227,6 +231,9 @@ pub fn simulate_squeeze(
     let mut squeezing = false;
     // (step, unwrapped yaw) when the fingers were stopped on a part that seemed clamped.
     let mut holding: Option<(usize, f64)> = None;
+    // Opening from the deep clamp to the light hold (done once).
+    let mut relaxing = false;
+    let mut relaxed = false;
     let mut clamp_seen = 0.0_f64;
     let mut outcome_push_only = false;
     while run.steps < max_steps {
@@ -298,10 +305,27 @@ pub fn simulate_squeeze(
                     run.clamped = Some(depth.max(clamp_seen));
                     break;
                 }
+            } else if relaxing {
+                // Backed off to a light hold: a grasp held short of flat by the deep clamp
+                // (the fingers' penetration leaves it room to sit askew) can turn flat now; a
+                // wedge stays a wedge.
+                if depth <= settings.relax_depth * size {
+                    relaxing = false;
+                    holding = Some((run.steps, run.yaw));
+                    run.set_velocities(&mut scene, [[0.0, 0.0]; 2]);
+                }
             } else if depth >= settings.clamp_depth * size {
                 clamp_seen = depth;
-                holding = Some((run.steps, run.yaw));
-                run.set_velocities(&mut scene, [[0.0, 0.0]; 2]);
+                if relaxed {
+                    // It turned on after the light hold once: hold it at the clamp this time
+                    // (bounds the close-open cycles).
+                    holding = Some((run.steps, run.yaw));
+                    run.set_velocities(&mut scene, [[0.0, 0.0]; 2]);
+                } else {
+                    relaxing = true;
+                    relaxed = true;
+                    run.set_velocities(&mut scene, [[0.0, -w], [0.0, w]]);
+                }
             }
             let closed = run.both_at.map(|b| b.2).unwrap_or(0.0) - obs.face_gap;
             if closed >= settings.squeeze_limit * size {
