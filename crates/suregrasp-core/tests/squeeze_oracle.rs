@@ -29,10 +29,11 @@ use suregrasp_core::grasp::{
     offset_grasp, offset_grasp_plane2, push_grasp, seek_avoidance_diagram, squeeze_grasp,
 };
 use suregrasp_core::part::Part;
-use suregrasp_oracle::squeeze::{
-    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
-};
+use suregrasp_oracle::squeeze::{simulate_squeeze, squeeze_from, Delay, Plane, SqueezeResult};
 use suregrasp_oracle::{push_for, Pushed};
+
+mod common;
+use common::agrees;
 
 /// Moves closer than this (max-norm, degrees) to their region's outline are not compared.
 const MARGIN_DEG: f64 = 0.5;
@@ -50,13 +51,6 @@ const RANDOM_DELAYS: usize = 2;
 
 fn angle_diff(a: f64, b: f64) -> f64 {
     (a - b + 180.0).rem_euclid(360.0) - 180.0
-}
-
-fn feature(f: CoreFeature) -> Feature {
-    match f {
-        CoreFeature::Vertex(i) => Feature::Vertex(i),
-        CoreFeature::Edge(k) => Feature::Edge(k),
-    }
 }
 
 /// Points on an ellipse (strictly convex, counter-clockwise), angular gaps from `gaps`.
@@ -219,32 +213,6 @@ fn describe(part: &Part) -> String {
         part.cof(),
         part.mu()
     )
-}
-
-/// `true` when the oracle's outcome is the region's label (and, for a grasp, its final phi).
-fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
-    match (label, got) {
-        (
-            Label::Grasp { plane1, plane2 },
-            SqueezeResult::Grasp {
-                plane1: g1,
-                plane2: g2,
-                final_phi: gphi,
-            },
-        ) => {
-            feature(plane1) == g1
-                && feature(plane2) == g2
-                && angle_diff(gphi, final_phi).abs() < 1e-6
-        }
-        (
-            Label::Wedged {
-                plane1: CoreFeature::Vertex(i),
-                plane2: CoreFeature::Vertex(j),
-            },
-            SqueezeResult::Wedged { plane1, plane2, .. },
-        ) => (i, j) == (plane1, plane2),
-        _ => false,
-    }
 }
 
 /// What each diagram promises: the executions of a move that must all end in its label.

@@ -15,28 +15,11 @@ use suregrasp_oracle::squeeze::{simulate_squeeze, squeeze_from, Delay, Plane, Sq
 use suregrasp_oracle::{push_for, Pushed};
 
 mod common;
-use common::{agrees, random_part};
+use common::{agrees, random_part, random_uncertainty};
 
 /// Moves closer than this (max-norm, degrees) to their guaranteed region's outline are not
 /// checked: the grid's corners then lie on the nominal outline, where rounding decides.
 const MARGIN_DEG: f64 = 0.5;
-
-fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
-    (
-        0.0f64..0.8,
-        0.0f64..0.3,
-        0.0f64..6.0,
-        0.0f64..15.0,
-        0.0f64..6.0,
-    )
-        .prop_map(|(mu_min, w, phi, ori, delta)| Uncertainty {
-            mu_min,
-            mu_max: mu_min + w,
-            phi,
-            ori,
-            delta,
-        })
-}
 
 /// Every execution of the move `(delta, phi)` at friction `mu` that `kind` promises, and its
 /// outcome.
@@ -87,7 +70,7 @@ proptest! {
 
     #[test]
     fn guaranteed_squeezes_hold_over_the_whole_rectangle_and_friction_interval(
-        part in random_part(3..8, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..8, 0.3..0.3001), u in random_uncertainty(0.3, 6.0, 15.0, 6.0), seed in any::<u64>()
     ) {
         let mut rng = StdRng::seed_from_u64(seed);
         let mus = [u.mu_min, u.mu_max, 0.5 * (u.mu_min + u.mu_max)];

@@ -12,24 +12,7 @@ use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
 use suregrasp_oracle::{simulate_push, PushResult};
 
 mod common;
-use common::{random_part, triangle, FIGURE3};
-
-fn uncertainty_strategy() -> impl Strategy<Value = Uncertainty> {
-    (
-        0.0f64..0.8,
-        0.0f64..0.4,
-        0.0f64..8.0,
-        0.0f64..20.0,
-        0.0f64..8.0,
-    )
-        .prop_map(|(mu_min, w, phi, ori, delta)| Uncertainty {
-            mu_min,
-            mu_max: mu_min + w,
-            phi,
-            ori,
-            delta,
-        })
-}
+use common::{random_part, random_uncertainty, triangle, FIGURE3};
 
 fn oracle(part: &Part, mu: f64, phi: f64, delta: f64) -> Option<Label> {
     match simulate_push(part.vertices(), part.cof(), mu, phi, delta) {
@@ -48,7 +31,7 @@ proptest! {
 
     #[test]
     fn guaranteed_pushes_hold_over_the_whole_rectangle_and_friction_interval(
-        part in random_part(3..10, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..10, 0.3..0.3001), u in random_uncertainty(0.4, 8.0, 20.0, 8.0), seed in any::<u64>()
     ) {
         let d = guaranteed(&part, DiagramKind::PushStability, &u);
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
@@ -83,7 +66,7 @@ proptest! {
     /// a larger rectangle.
     #[test]
     fn more_uncertainty_never_adds_guaranteed_moves(
-        part in random_part(3..10, 0.3..0.3001), u in uncertainty_strategy(), seed in any::<u64>()
+        part in random_part(3..10, 0.3..0.3001), u in random_uncertainty(0.4, 8.0, 20.0, 8.0), seed in any::<u64>()
     ) {
         let friction_only = Uncertainty { phi: 0.0, ori: 0.0, delta: 0.0, ..u };
         let more_friction = Uncertainty { mu_max: u.mu_max + 0.1, ..friction_only };

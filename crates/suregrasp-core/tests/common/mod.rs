@@ -25,6 +25,25 @@ pub fn random_part(vertices: Range<usize>, mu: Range<f64>) -> impl Strategy<Valu
         })
 }
 
+/// Random uncertainty: `mu_min` in [0, 0.8) and an interval up to `width` wide; up to `phi`,
+/// `ori`, `delta` degrees of gripper, part and direction error.
+pub fn random_uncertainty(
+    width: f64,
+    phi: f64,
+    ori: f64,
+    delta: f64,
+) -> impl Strategy<Value = Uncertainty> {
+    (0.0f64..0.8, 0.0..width, 0.0..phi, 0.0..ori, 0.0..delta).prop_map(
+        |(mu_min, w, phi, ori, delta)| Uncertainty {
+            mu_min,
+            mu_max: mu_min + w,
+            phi,
+            ori,
+            delta,
+        },
+    )
+}
+
 /// The paper's triangle (Figures 2, 46), as shipped in `parts/triangle.json`.
 pub fn triangle() -> Part {
     Part::new(
