@@ -38,6 +38,48 @@ pub(crate) fn sim_part(part: &Part, settings: &Settings) -> (SimPart, f64) {
     )
 }
 
+/// The push's settling rule: an edge flat on the pushing finger (both its vertices within
+/// [`Settings::touch_tol`] of the face) that turns less than [`Settings::still_deg`] over
+/// [`Settings::settle_window`] of normal travel. Shared by pushes and by the first finger of
+/// the two-finger motions ([`crate::squeeze`]).
+#[derive(Default)]
+pub(crate) struct Settling {
+    /// The edge flat now: `(edge, travel when it became flat, min yaw, max yaw since)`.
+    flat: Option<(usize, f64, f64, f64)>,
+    /// The first settled edge and the travel at which it became flat for good.
+    pub(crate) settled: Option<(usize, f64)>,
+}
+
+impl Settling {
+    /// One step: `gaps` of the vertices from the face, normal travel `s` since contact, part
+    /// yaw. `true` when the part settles at this step (the first time).
+    pub(crate) fn observe(&mut self, gaps: &[f64], s: f64, yaw: f64, settings: &Settings) -> bool {
+        let touch = settings.touch_tol * settings.size_m;
+        let n = gaps.len();
+        let flat_edge = (0..n).find(|&k| gaps[k] <= touch && gaps[(k + 1) % n] <= touch);
+        let window = settings.settle_window * settings.size_m;
+        let still = settings.still_deg.to_radians();
+        match (flat_edge, self.flat) {
+            (Some(k), Some((e, s0, lo, hi))) if k == e => {
+                let (lo, hi) = (lo.min(yaw), hi.max(yaw));
+                if hi - lo > still {
+                    // Flat but turning through: restart the window here.
+                    self.flat = Some((k, s, yaw, yaw));
+                } else {
+                    self.flat = Some((k, s0, lo, hi));
+                    if s - s0 >= window && self.settled.is_none() {
+                        self.settled = Some((k, s0));
+                        return true;
+                    }
+                }
+            }
+            (Some(k), _) => self.flat = Some((k, s, yaw, yaw)),
+            (None, _) => self.flat = None,
+        }
+        false
+    }
+}
+
 /// Largest distance between two vertices.
 pub fn diameter(pts: &[[f64; 2]]) -> f64 {
     let mut best: f64 = 0.0;
@@ -140,8 +182,7 @@ struct Run<'a> {
     /// (normal travel, unwrapped yaw) after first contact, one entry per step.
     history: Vec<(f64, f64)>,
     /// Flat on this edge since this normal travel, with the yaw range seen.
-    flat: Option<(usize, f64, f64, f64)>,
-    settled: Option<(usize, f64)>,
+    settling: Settling,
     max_tilt: f64,
     max_lift: f64,
     min_gap_after_contact: f64,
@@ -163,8 +204,7 @@ impl<'a> Run<'a> {
             contact_travel: None,
             travel: 0.0,
             history: Vec::new(),
-            flat: None,
-            settled: None,
+            settling: Settling::default(),
             max_tilt: 0.0,
             max_lift: 0.0,
             min_gap_after_contact: f64::INFINITY,
@@ -228,27 +268,11 @@ impl<'a> Run<'a> {
         if s - last_snap >= every {
             self.snapshot(scene, st.pose);
         }
-        // Flat on an edge: both of its vertices touch the face.
-        let n = gaps.len();
-        let flat_edge = (0..n).find(|&k| gaps[k] <= touch && gaps[(k + 1) % n] <= touch);
-        let window = self.settings.settle_window * size;
-        let still = self.settings.still_deg.to_radians();
-        match (flat_edge, self.flat) {
-            (Some(k), Some((e, s0, lo, hi))) if k == e => {
-                let (lo, hi) = (lo.min(self.yaw), hi.max(self.yaw));
-                if hi - lo > still {
-                    // Flat but turning through: restart the window here.
-                    self.flat = Some((k, s, self.yaw, self.yaw));
-                } else {
-                    self.flat = Some((k, s0, lo, hi));
-                    if s - s0 >= window {
-                        self.settled = Some((k, s0));
-                        return true;
-                    }
-                }
-            }
-            (Some(k), _) => self.flat = Some((k, s, self.yaw, self.yaw)),
-            (None, _) => self.flat = None,
+        if self
+            .settling
+            .observe(gaps.as_slice(), s, self.yaw, self.settings)
+        {
+            return true;
         }
         // A full turn proves that no edge is stable at this delta (the flow in phi would stop
         // at a stable edge): the part rolls, no need to push further.
@@ -311,7 +335,7 @@ impl<'a> Run<'a> {
                 0.0
             }
         };
-        let end = if self.settled.is_some() {
+        let end = if self.settling.settled.is_some() {
             End::Stable
         } else if turn_last_window > still {
             End::Rolling
@@ -339,7 +363,7 @@ impl<'a> Run<'a> {
                 sim_time_s: self.steps as f64 * self.settings.dt,
                 first_contact_travel_m: contact,
                 normal_travel_m: contact.map(|c| self.travel - c).unwrap_or(0.0),
-                settled_after_m: self.settled.map(|(_, s0)| s0),
+                settled_after_m: self.settling.settled.map(|(_, s0)| s0),
                 rotation_deg: (self.yaw - self.yaw_at_contact.unwrap_or(self.yaw)).to_degrees(),
                 turn_last_window_deg: turn_last_window.to_degrees(),
                 slide_along_finger_m: d_slide,

@@ -62,7 +62,7 @@
 //! assert_eq!(r.fingers, vec![Touch::Edge { edge: 0 }, Touch::Vertex { vertex: 2 }]);
 //! ```
 
-use crate::push::sim_part;
+use crate::push::{sim_part, Settling};
 use crate::world::{FingerSpec, Pose2, Scene, SimPart};
 use crate::{
     End, Friction, Motion, MoveResult, Settings, SimError, Snapshot, SqueezeTrajectory, Touch,
@@ -189,8 +189,7 @@ pub fn simulate_squeeze(
         first,
         second_at: None,
         both_at: None,
-        flat: None,
-        settled: None,
+        settling: Settling::default(),
         history: Vec::new(),
         max_tilt: 0.0,
         max_lift: 0.0,
@@ -246,7 +245,7 @@ pub fn simulate_squeeze(
                 let Some(c0) = run.contact[f] else { continue };
                 let pushed = obs.travel[f].unwrap_or(0.0) - c0;
                 let enter = match motion {
-                    Motion::PushGrasp => run.settled.is_some(),
+                    Motion::PushGrasp => run.settling.settled.is_some(),
                     _ => pushed >= delay_m,
                 };
                 if !enter {
@@ -371,8 +370,7 @@ struct Run<'a> {
     /// (step, unwrapped yaw, face gap) when both fingers first touched.
     both_at: Option<(usize, f64, f64)>,
     /// Flat on this edge of the first finger since this normal travel, with the yaw range.
-    flat: Option<(usize, f64, f64, f64)>,
-    settled: Option<(usize, f64)>,
+    settling: Settling,
     /// (step, unwrapped yaw), one entry per step after the fingers started.
     history: Vec<(usize, f64)>,
     max_tilt: f64,
@@ -455,7 +453,8 @@ impl Run<'_> {
             if Some(plane) == self.first && self.second_at.is_none() {
                 if let (Some(c0), Some(t)) = (self.contact[plane], travel) {
                     self.max_gap_first = self.max_gap_first.max(m);
-                    self.track_flat(&gaps, t - c0);
+                    self.settling
+                        .observe(&gaps, t - c0, self.yaw, self.settings);
                 }
             }
         }
@@ -466,32 +465,6 @@ impl Run<'_> {
             self.history.push((self.steps, self.yaw));
         }
         obs
-    }
-
-    /// The push's settling rule ([`crate::push`]): an edge flat on the first finger, turning
-    /// less than `still_deg` over `settle_window` of normal travel.
-    fn track_flat(&mut self, gaps: &[f64], s: f64) {
-        let size = self.settings.size_m;
-        let touch = self.settings.touch_tol * size;
-        let n = gaps.len();
-        let flat_edge = (0..n).find(|&k| gaps[k] <= touch && gaps[(k + 1) % n] <= touch);
-        let window = self.settings.settle_window * size;
-        let still = self.settings.still_deg.to_radians();
-        match (flat_edge, self.flat) {
-            (Some(k), Some((e, s0, lo, hi))) if k == e => {
-                let (lo, hi) = (lo.min(self.yaw), hi.max(self.yaw));
-                if hi - lo > still {
-                    self.flat = Some((k, s, self.yaw, self.yaw));
-                } else {
-                    self.flat = Some((k, s0, lo, hi));
-                    if s - s0 >= window && self.settled.is_none() {
-                        self.settled = Some((k, s0));
-                    }
-                }
-            }
-            (Some(k), _) => self.flat = Some((k, s, self.yaw, self.yaw)),
-            (None, _) => self.flat = None,
-        }
     }
 
     fn snapshot(&mut self, scene: &Scene) {
@@ -635,7 +608,7 @@ impl Run<'_> {
                 sim_time_s: self.steps as f64 * self.settings.dt,
                 first_contact_travel_m: contact,
                 normal_travel_m: contact.map(|c| travel - c).unwrap_or(0.0),
-                settled_after_m: self.settled.map(|(_, s0)| s0),
+                settled_after_m: self.settling.settled.map(|(_, s0)| s0),
                 rotation_deg: (self.yaw - yaw0).to_degrees(),
                 turn_last_window_deg: turn_last_window.to_degrees(),
                 slide_along_finger_m: slide,
