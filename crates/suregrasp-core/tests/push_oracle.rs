@@ -22,6 +22,8 @@ use rand::{Rng, SeedableRng};
 use suregrasp_core::diagram::{Diagram, Label, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::push::push_stability;
+mod common;
+use common::{angle_diff, ellipse, point_in_region};
 use suregrasp_oracle::{simulate_push, PushResult};
 
 /// Moves closer than this to their region's outline are not compared in the main test.
@@ -38,24 +40,6 @@ struct Spec {
     mu: f64,
     /// Seed for the sampled moves.
     seed: u64,
-}
-
-/// Points on an ellipse (strictly convex, counter-clockwise), angular gaps from `gaps`.
-fn ellipse(gaps: &[f64], ratio: f64, turn_deg: f64, log_scale: f64, at: [f64; 2]) -> Vec<[f64; 2]> {
-    let total: f64 = gaps.iter().sum();
-    let (s, c) = turn_deg.to_radians().sin_cos();
-    let scale = 10f64.powf(log_scale);
-    let mut t = 0.0_f64;
-    gaps.iter()
-        .map(|g| {
-            let (x, y) = (t.cos(), ratio * t.sin());
-            t += g / total * std::f64::consts::TAU;
-            [
-                at[0] + scale * (c * x - s * y),
-                at[1] + scale * (s * x + c * y),
-            ]
-        })
-        .collect()
 }
 
 fn outline_strategy() -> impl Strategy<Value = Vec<[f64; 2]>> {
@@ -127,10 +111,6 @@ fn build(spec: &Spec) -> Option<Part> {
         .map(|(p, _)| p)
 }
 
-fn angle_diff(a: f64, b: f64) -> f64 {
-    (a - b + 180.0).rem_euclid(360.0) - 180.0
-}
-
 /// Compare the diagram's label at a move with the oracle's outcome; `Err` describes a
 /// disagreement.
 fn compare(part: &Part, d: &Diagram, delta: f64, phi: f64) -> Result<(), String> {
@@ -166,26 +146,6 @@ fn compare(part: &Part, d: &Diagram, delta: f64, phi: f64) -> Result<(), String>
             part.mu()
         ))
     }
-}
-
-/// A random move inside region `r` (a random point of a trapezoid chosen by area).
-fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, f64)> {
-    let traps = d.regions[r].region.trapezoids();
-    let total: f64 = traps.iter().map(|t| t.area()).sum();
-    if total.is_nan() || total <= 0.0 {
-        return None;
-    }
-    let mut pick = rng.random::<f64>() * total;
-    let t = traps
-        .iter()
-        .find(|t| {
-            pick -= t.area();
-            pick <= 0.0
-        })
-        .unwrap_or(&traps[traps.len() - 1]);
-    let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
-    let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
-    Some((delta, phi.rem_euclid(360.0)))
 }
 
 #[derive(Default, Debug)]

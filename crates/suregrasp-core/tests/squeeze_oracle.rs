@@ -33,7 +33,7 @@ use suregrasp_oracle::squeeze::{simulate_squeeze, squeeze_from, Delay, Plane, Sq
 use suregrasp_oracle::{push_for, Pushed};
 
 mod common;
-use common::agrees;
+use common::{agrees, angle_diff, ellipse, point_in_region};
 
 /// Moves closer than this (max-norm, degrees) to their region's outline are not compared.
 const MARGIN_DEG: f64 = 0.5;
@@ -48,28 +48,6 @@ fn inside_margin() -> f64 {
 
 /// Random delays per plane and move (besides none and until settled).
 const RANDOM_DELAYS: usize = 2;
-
-fn angle_diff(a: f64, b: f64) -> f64 {
-    (a - b + 180.0).rem_euclid(360.0) - 180.0
-}
-
-/// Points on an ellipse (strictly convex, counter-clockwise), angular gaps from `gaps`.
-fn ellipse(gaps: &[f64], ratio: f64, turn_deg: f64, log_scale: f64, at: [f64; 2]) -> Vec<[f64; 2]> {
-    let total: f64 = gaps.iter().sum();
-    let (s, c) = turn_deg.to_radians().sin_cos();
-    let scale = 10f64.powf(log_scale);
-    let mut t = 0.0_f64;
-    gaps.iter()
-        .map(|g| {
-            let (x, y) = (t.cos(), ratio * t.sin());
-            t += g / total * std::f64::consts::TAU;
-            [
-                at[0] + scale * (c * x - s * y),
-                at[1] + scale * (s * x + c * y),
-            ]
-        })
-        .collect()
-}
 
 /// A random part as in `push_oracle.rs` (3-10 hull vertices, COF at least 1% of the longest
 /// edge inside every edge, mu in [0, 1], one part in five frictionless), or `None` when the
@@ -153,26 +131,6 @@ fn parts(seed: u64, count: usize) -> Vec<(Part, u64)> {
         }
     }
     out
-}
-
-/// A random move inside region `r` (a random point of a trapezoid chosen by area).
-fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, f64)> {
-    let traps = d.regions[r].region.trapezoids();
-    let total: f64 = traps.iter().map(|t| t.area()).sum();
-    if total.is_nan() || total <= 0.0 {
-        return None;
-    }
-    let mut pick = rng.random::<f64>() * total;
-    let t = traps
-        .iter()
-        .find(|t| {
-            pick -= t.area();
-            pick <= 0.0
-        })
-        .unwrap_or(&traps[traps.len() - 1]);
-    let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
-    let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
-    Some((delta, phi.rem_euclid(360.0)))
 }
 
 /// The push of plane `first` alone, until it settles (or rolls).

@@ -1,12 +1,14 @@
-//! Test support shared by the core's integration tests: random parts, the paper's triangle and
-//! uncertainty, and matching the two-finger oracle's outcomes against diagram labels. (Each
-//! test file uses part of it.)
+//! Test support shared by the core's integration tests: random parts and uncertainty, the
+//! paper's triangle and Figure 3 setting, random moves in a region, and matching the two-finger
+//! oracle's outcomes against diagram labels. (Each test file uses part of it.)
 #![allow(dead_code)]
 
 use proptest::prelude::*;
+use rand::rngs::StdRng;
+use rand::Rng;
 use std::ops::Range;
 use suregrasp_core::contact_pairs::Feature as CoreFeature;
-use suregrasp_core::diagram::Label;
+use suregrasp_core::diagram::{Diagram, Label};
 use suregrasp_core::part::Part;
 use suregrasp_core::uncertainty::Uncertainty;
 use suregrasp_oracle::squeeze::{Feature, SqueezeResult};
@@ -87,7 +89,7 @@ pub fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
         ) => {
             feature(plane1) == g1
                 && feature(plane2) == g2
-                && ((gphi - final_phi + 180.0).rem_euclid(360.0) - 180.0).abs() < 1e-6
+                && angle_diff(gphi, final_phi).abs() < 1e-6
         }
         (
             Label::Wedged {
@@ -98,4 +100,53 @@ pub fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
         ) => (i, j) == (plane1, plane2),
         _ => false,
     }
+}
+
+/// `a - b` in degrees, in `[-180, 180)`.
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    (a - b + 180.0).rem_euclid(360.0) - 180.0
+}
+
+/// Points on an ellipse (strictly convex, counter-clockwise), angular gaps from `gaps`.
+pub fn ellipse(
+    gaps: &[f64],
+    ratio: f64,
+    turn_deg: f64,
+    log_scale: f64,
+    at: [f64; 2],
+) -> Vec<[f64; 2]> {
+    let total: f64 = gaps.iter().sum();
+    let (s, c) = turn_deg.to_radians().sin_cos();
+    let scale = 10f64.powf(log_scale);
+    let mut t = 0.0_f64;
+    gaps.iter()
+        .map(|g| {
+            let (x, y) = (t.cos(), ratio * t.sin());
+            t += g / total * std::f64::consts::TAU;
+            [
+                at[0] + scale * (c * x - s * y),
+                at[1] + scale * (s * x + c * y),
+            ]
+        })
+        .collect()
+}
+
+/// A random move inside region `r` (a random point of a trapezoid chosen by area).
+pub fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, f64)> {
+    let traps = d.regions[r].region.trapezoids();
+    let total: f64 = traps.iter().map(|t| t.area()).sum();
+    if total.is_nan() || total <= 0.0 {
+        return None;
+    }
+    let mut pick = rng.random::<f64>() * total;
+    let t = traps
+        .iter()
+        .find(|t| {
+            pick -= t.area();
+            pick <= 0.0
+        })
+        .unwrap_or(&traps[traps.len() - 1]);
+    let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
+    let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
+    Some((delta, phi.rem_euclid(360.0)))
 }
