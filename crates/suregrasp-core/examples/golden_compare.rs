@@ -46,7 +46,7 @@ fn main() {
     let mut probe_diffs = 0usize;
     let mut report = |s: String| {
         diffs += 1;
-        if diffs <= 200 {
+        if diffs <= 100_000 {
             println!("{s}");
         }
     };

@@ -155,6 +155,18 @@ fn main() {
         ori: 50.0,
         delta: 5.0,
     };
+    if let Ok(name) = std::env::var("GOLDEN_PART") {
+        // Print one part as a part file, for debugging a difference.
+        let p = parts
+            .iter()
+            .find(|p| p.name() == name)
+            .expect("no such part");
+        println!(
+            "{}",
+            json!({"name": p.name(), "vertices": p.vertices(), "cof": p.cof(), "mu": p.mu()})
+        );
+        return;
+    }
     for p in &parts {
         let tiny = Uncertainty {
             mu_max: p.mu() + 0.05,

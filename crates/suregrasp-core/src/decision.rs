@@ -9,10 +9,11 @@
 //!   over the edge's middle, 0 over an end, negative beyond it. A well-balanced grasp resists
 //!   the part's weight turning it out of the fingers when lifted.
 //!
-//! Candidates are ranked by margin first (rounded down to [`MARGIN_STEP_DEG`] steps, so that
-//! moves of practically equal tolerance are not separated by noise), then firmness, then
-//! balance, then the margin at [`FIRMNESS_STEP_DEG`] resolution ([`decide`] says which one
-//! decided).
+//! Candidates are ranked by margin first (as printed, to 0.01 degree, then rounded down to
+//! [`MARGIN_STEP_DEG`] steps, so that moves of practically equal tolerance are not separated by
+//! noise, and margins that print alike are never "larger" one than the other), then firmness,
+//! then balance, then the margin at [`FIRMNESS_STEP_DEG`] resolution ([`decide`] says which
+//! one decided).
 //!
 //! # Examples
 //!
@@ -88,8 +89,12 @@ pub enum Decider {
 /// The ranking order of two candidates given as `(margin_deg, quality)` (better first), and
 /// which criterion decided it.
 pub fn decide(a: (f64, Quality), b: (f64, Quality)) -> (Ordering, Decider) {
-    let floor = |m: f64| (m / MARGIN_STEP_DEG).floor();
     let round = |v: f64, step: f64| (v / step).round();
+    // Margins are compared as printed (to FIRMNESS_STEP_DEG), so two margins that print alike
+    // are in one step: 89.99999999999994 and 90.0 are both "90.00". (The step of the printed
+    // value: its hundredths divided by the step's, exactly in integers.)
+    let per_step = (MARGIN_STEP_DEG / FIRMNESS_STEP_DEG).round();
+    let floor = |m: f64| (round(m, FIRMNESS_STEP_DEG) / per_step).floor();
     let steps = [
         (floor(b.0).total_cmp(&floor(a.0)), Decider::Margin),
         (
@@ -173,6 +178,15 @@ mod tests {
             (Ordering::Less, Decider::FineMargin)
         );
         assert_eq!(decide((12.0, q(1.0)), (11.9, q(50.0))).1, Decider::Margin);
+        // Regression (issue: "90.00 against 90.00"): margins that print alike share a step.
+        assert_ne!(
+            decide((90.0, q(1.0)), (89.99999999999994, q(50.0))).1,
+            Decider::Margin
+        );
+        assert_eq!(
+            decide((90.0, q(50.0)), (89.99999999999994, q(50.0))),
+            (Ordering::Equal, Decider::Tie)
+        );
         let t = triangle();
         let sa = seek_avoidance(&t);
         assert!(quality(&t, &sa.seeks[0], t.alpha()).firmness_deg > 60.0);

@@ -15,8 +15,11 @@
 //! * **Push-grasp (Figure 58).** Each push-stability region of `e_k`, labelled with the seek
 //!   line that squeezing from `phi = xi_k` reaches; regions with equal labels merged.
 //!
-//! Regions of one label are kept in the canonical phi branch of their basin, so labels can be
-//! intersected and merged exactly.
+//! Regions live on the `(delta, phi)` cylinder ([`crate::region`]), so regions of one label
+//! are intersected and merged directly; only a push region's clip to a basin is done in the
+//! region's own unwrapped branch ([`crate::push::PushRegion`]), where a trajectory runs
+//! straight to its edge. Under a friction interval the offset-grasp and push-grasp regions come
+//! from [`crate::outcomes`].
 //!
 //! # Examples
 //!
@@ -32,19 +35,29 @@
 use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
 use crate::numeric::norm360;
 use crate::part::Part;
-use crate::push::push_stability;
+use crate::push::{push_stability_regions, PushRegion};
 use crate::region::Region;
-use crate::squeeze::{seek_avoidance, Seek, SeekAvoidance};
+use crate::squeeze::{seek_avoidance_robust, Seek, SeekAvoidance};
 
 // Untouchable edges (Section VII) are honoured through `Analysis::forbidden`: the push regions
-// are cut in `Analysis::avoiding`, the squeeze stretches here.
+// are cut in `Analysis::avoiding`, the squeeze stretches here, and under a friction interval
+// every walk of `crate::outcomes` fails where it reaches one.
 
 /// Everything the combined diagrams are built from, computed once.
 pub struct Analysis {
-    /// The push-stability diagram (plane #1).
+    /// Lowest friction angle, degrees.
+    pub alpha_lo: f64,
+    /// Highest friction angle (equal to `alpha_lo` for one friction value).
+    pub alpha_hi: f64,
+    /// The push-stability diagram (plane #1), guaranteed for the whole friction interval.
     pub push: Diagram,
-    /// Seek lines, avoidance regions, basins.
+    /// Its edge regions, each unwrapped around its edge-flat line.
+    pub push_regions: Vec<PushRegion>,
+    /// Seek lines, avoidance regions, basins, for every friction of the interval: seek lines
+    /// wedge at the lowest, basins are the highest friction's (the smallest).
     pub squeeze: SeekAvoidance,
+    /// The same at the lowest friction alone (the same seek lines, the largest basins).
+    pub squeeze_lo: SeekAvoidance,
     /// Plane #1 orientations (degrees in `[0, 360)`) at which a finger would lie flat on an
     /// untouchable edge (Section VII: "untouchable object faces"): `xi_k` (plane #1 on `e_k`)
     /// and `xi_k - 180` (plane #2 on it). No move may pass through them.
@@ -52,13 +65,36 @@ pub struct Analysis {
 }
 
 impl Analysis {
-    /// Analyse `part`.
+    /// Analyse `part` at its friction coefficient.
     pub fn new(part: &Part) -> Analysis {
+        Analysis::robust(part, part.alpha(), part.alpha())
+    }
+
+    /// Analyse `part` for every friction angle in `[alpha_lo, alpha_hi]` (degrees, the
+    /// coefficient fixed during a motion): robust push flow and squeeze basins, and every
+    /// combined diagram built from it holds for the whole interval ([`crate::outcomes`]).
+    pub fn robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Analysis {
+        let (push, push_regions) = push_stability_regions(part, alpha_lo, alpha_hi);
+        let squeeze = seek_avoidance_robust(part, alpha_lo, alpha_hi);
+        let squeeze_lo = if alpha_lo == alpha_hi {
+            squeeze.clone()
+        } else {
+            seek_avoidance_robust(part, alpha_lo, alpha_lo)
+        };
         Analysis {
-            push: push_stability(part),
-            squeeze: seek_avoidance(part),
+            alpha_lo,
+            alpha_hi,
+            push,
+            push_regions,
+            squeeze,
+            squeeze_lo,
             forbidden: Vec::new(),
         }
+    }
+
+    /// `true` when the friction is an interval of positive width.
+    pub fn is_interval(&self) -> bool {
+        self.alpha_lo != self.alpha_hi
     }
 
     /// The same analysis with edges `avoid` (0-based) untouchable: no move may lie a finger
@@ -73,27 +109,34 @@ impl Analysis {
             .iter()
             .flat_map(|&k| [norm360(part.xi(k)), norm360(part.xi(k) - 180.0)])
             .collect();
-        let mut regions = Vec::new();
-        for r in self.push.regions {
-            let Label::Edge { edge } = r.label else {
-                continue; // a part that rolls forever passes every orientation
-            };
-            let xi = part.xi(edge);
-            let Some((lo, hi)) = free_interval(&self.forbidden, xi) else {
+        let mut kept = Vec::new();
+        for r in self.push_regions {
+            let Some((lo, hi)) = free_interval(&self.forbidden, r.xi) else {
                 continue;
             };
-            let region = r.region.clip_phi(lo, hi);
-            if !region.is_empty() {
-                regions.push(LabelledRegion { region, ..r });
+            let traps: Vec<_> = r.traps.iter().flat_map(|t| t.clip_phi(lo, hi)).collect();
+            if !traps.is_empty() {
+                kept.push(PushRegion { traps, ..r });
             }
         }
+        // A part that rolls forever passes every orientation: the rolling region goes.
+        let regions = kept
+            .iter()
+            .map(|r| LabelledRegion {
+                label: Label::Edge { edge: r.edge },
+                final_phi: r.xi,
+                region: Region::new(r.traps.clone()),
+            })
+            .filter(|r| !r.region.is_empty())
+            .collect();
+        self.push_regions = kept;
         self.push = Diagram::from_regions(self.push.kind, self.push.alpha, regions, Vec::new());
         self
     }
 
     /// `true` when the closed stretch of orientations between `a` and `b` (the shorter way,
     /// unwrapped as given) holds a forbidden orientation.
-    fn crosses_forbidden(&self, a: f64, b: f64) -> bool {
+    pub(crate) fn crosses_forbidden(&self, a: f64, b: f64) -> bool {
         let (lo, hi) = (a.min(b), a.max(b));
         self.forbidden.iter().any(|&f| {
             let g = lo + norm360(f - lo);
@@ -101,22 +144,11 @@ impl Analysis {
                 || (g - 360.0 - lo).abs() <= crate::numeric::ANGLE_TOL_DEG
         })
     }
-
-    /// Analyse `part` for every friction angle in `[alpha_lo, alpha_hi]` (degrees): robust push
-    /// flow and robust squeeze basins, so every combined diagram built from it holds for the
-    /// whole interval.
-    pub fn robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Analysis {
-        Analysis {
-            push: crate::push::push_stability_robust(part, alpha_lo, alpha_hi),
-            squeeze: crate::squeeze::seek_avoidance_robust(part, alpha_lo, alpha_hi),
-            forbidden: Vec::new(),
-        }
-    }
 }
 
 /// The open interval around `phi` (unwrapped, same branch) free of forbidden orientations, or
 /// `None` if `phi` itself is forbidden; `(phi - 360, phi + 360)` when nothing is forbidden.
-fn free_interval(forbidden: &[f64], phi: f64) -> Option<(f64, f64)> {
+pub(crate) fn free_interval(forbidden: &[f64], phi: f64) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (phi - 360.0, phi + 360.0);
     for &f in forbidden {
         let d = norm360(f - phi);
@@ -153,16 +185,7 @@ pub fn seek_avoidance_diagram(part: &Part) -> Diagram {
 /// [`seek_avoidance_diagram`] from a precomputed analysis.
 pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
     let sa = &a.squeeze;
-    let band = |lo: f64, hi: f64| {
-        Region::new(vec![crate::region::Trapezoid {
-            d0: 0.0,
-            d1: 180.0,
-            lo0: lo,
-            lo1: lo,
-            hi0: hi,
-            hi1: hi,
-        }])
-    };
+    let band = |lo: f64, hi: f64| Region::band(0.0, 180.0, lo, hi);
     let mut regions: Vec<LabelledRegion> = sa
         .basins
         .iter()
@@ -225,31 +248,32 @@ fn merge_by_seek(sa: &SeekAvoidance, pieces: Vec<(usize, Region)>) -> Vec<Labell
             LabelledRegion {
                 label: grasp_label(&sa.seeks[s]),
                 final_phi: norm360(sa.seeks[s].phi),
-                region: Region::union_disjoint(&refs),
+                region: Region::union(&refs),
             }
         })
         .filter(|r| !r.region.is_empty())
         .collect()
 }
 
-/// Per seek line, the plane #1-first region in the canonical branch of its basin.
+/// Per seek line, the plane #1-first region: each edge's push region clipped, in its own
+/// branch, to the basin around its edge-flat line (a trajectory runs from the start to `xi` in
+/// that branch); under a friction interval, [`crate::outcomes::offset_grasp`].
 fn offset_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
+    if a.is_interval() {
+        return crate::outcomes::offset_grasp(part, a);
+    }
     let sa = &a.squeeze;
     let mut out = Vec::new();
-    for r in &a.push.regions {
-        let Label::Edge { edge } = r.label else {
-            continue; // rolling forever crosses every basin boundary
-        };
-        let xi = part.xi(edge);
-        let Some(b) = sa.basin_of(xi) else { continue };
+    for r in &a.push_regions {
+        let Some(b) = sa.basin_of(r.xi) else { continue };
         let basin = &sa.basins[b];
-        let (lo, hi) = basin.around(xi);
+        let (lo, hi) = basin.around(r.xi);
         let seek_phi = lo + norm360(sa.seeks[basin.seek].phi - lo);
-        if a.crosses_forbidden(xi, seek_phi) {
+        if a.crosses_forbidden(r.xi, seek_phi) {
             continue; // squeezing from the settled push would lie a finger on an avoided edge
         }
-        let clipped = r.region.clip_phi(lo, hi).shifted(basin.lo - lo);
-        out.push((basin.seek, clipped));
+        let traps = r.traps.iter().flat_map(|t| t.clip_phi(lo, hi)).collect();
+        out.push((basin.seek, Region::new(traps)));
     }
     out
 }
@@ -293,21 +317,13 @@ fn swapped_seeks(sa: &SeekAvoidance) -> Vec<Option<usize>> {
         .collect()
 }
 
-/// Per seek line (plane #1 coordinates), the plane #2-first region in the canonical branch of
-/// its basin.
+/// Per seek line (plane #1 coordinates), the plane #2-first region: the plane #1-first region
+/// of the swapped grasp, seen from plane #1 (Figure 45).
 fn offset2_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
-    let sa = &a.squeeze;
-    let swapped = swapped_seeks(sa);
+    let swapped = swapped_seeks(&a.squeeze);
     offset_pieces(part, a)
         .into_iter()
-        .filter_map(|(s, r)| {
-            let t = swapped[s]?;
-            let moved = r.plane2_to_plane1();
-            let basin = &sa.basins[t];
-            let (plo, phi) = moved.phi_range()?;
-            let m = ((0.5 * (plo + phi) - 0.5 * (basin.lo + basin.hi)) / 360.0).round() * 360.0;
-            Some((t, moved.shifted(-m)))
-        })
+        .filter_map(|(s, r)| Some((swapped[s]?, r.plane2_to_plane1())))
         .collect()
 }
 
@@ -364,25 +380,28 @@ pub fn push_grasp(part: &Part) -> Diagram {
     push_grasp_with(part, &Analysis::new(part))
 }
 
-/// [`push_grasp`] from a precomputed analysis.
+/// [`push_grasp`] from a precomputed analysis: each edge's push region labelled with the seek
+/// line squeezing from its edge-flat line reaches, merged by label (the divergent line between
+/// two regions of one label is no boundary); under a friction interval,
+/// [`crate::outcomes::push_grasp`].
 pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
     let sa = &a.squeeze;
-    let mut pieces = Vec::new();
-    for r in &a.push.regions {
-        let Label::Edge { edge } = r.label else {
-            continue;
-        };
-        let xi = part.xi(edge);
-        let Some(b) = sa.basin_of(xi) else { continue };
-        let basin = &sa.basins[b];
-        let (lo, _) = basin.around(xi);
-        let seek_phi = lo + norm360(sa.seeks[basin.seek].phi - lo);
-        if a.crosses_forbidden(xi, seek_phi) {
-            continue;
+    let pieces = if a.is_interval() {
+        crate::outcomes::push_grasp(part, a)
+    } else {
+        let mut pieces = Vec::new();
+        for r in &a.push_regions {
+            let Some(b) = sa.basin_of(r.xi) else { continue };
+            let basin = &sa.basins[b];
+            let (lo, _) = basin.around(r.xi);
+            let seek_phi = lo + norm360(sa.seeks[basin.seek].phi - lo);
+            if a.crosses_forbidden(r.xi, seek_phi) {
+                continue;
+            }
+            pieces.push((basin.seek, Region::new(r.traps.clone())));
         }
-        // Keep the region in its own branch relative to the basin's canonical one.
-        pieces.push((basin.seek, r.region.shifted(basin.lo - lo)));
-    }
+        pieces
+    };
     let regions = merge_by_seek(sa, pieces);
     Diagram::from_regions(DiagramKind::PushGrasp, part.alpha(), regions, Vec::new())
 }

@@ -14,6 +14,7 @@
 //! | [`contact_pairs`] | features the two squeezing planes touch at once | Section IV, Figures 30-33 |
 //! | [`squeeze`] | wedging, seek lines, avoidance regions, squeeze basins | Section IV, Figures 34-43 |
 //! | [`grasp`] | offset-grasp, squeeze-grasp, push-grasp diagrams; untouchable edges | Sections IV-V, VII; Figures 44-46, 58 |
+//! | [`outcomes`] | outcome sets under a friction interval: exact push-grasp and offset-grasp regions | Section VI |
 //! | [`uncertainty`] | guaranteed regions under friction, orientation and direction error | Section VI, Figures 3, 59-65 |
 //! | [`decision`] | grasp firmness and balance, ranking | Section VII |
 //! | [`plan`] | every diagram and the best move of each grasp | Section VII |
@@ -39,6 +40,7 @@ pub mod decision;
 pub mod diagram;
 pub mod grasp;
 pub mod numeric;
+pub mod outcomes;
 pub mod part;
 pub mod plan;
 pub mod push;

@@ -9,7 +9,8 @@
 //!
 //! **Ranking.** Candidates are ordered by [`crate::decision::compare`]: margin first, then the
 //! grasp's firmness, then its balance ([`crate::decision::quality`]). Two margins tie when they
-//! fall in the same [`crate::decision::MARGIN_STEP_DEG`] (0.5 degree) step, `floor(m / 0.5)`:
+//! fall in the same [`crate::decision::MARGIN_STEP_DEG`] (0.5 degree) step, `floor(m / 0.5)`
+//! of the margin as printed (to 0.01 degree, so margins that print alike always tie):
 //! a difference that small is below what a gripper's calibration resolves, so the firmer grasp
 //! is preferred. (A rule such as "within 0.5 degrees of each other" would not be transitive and
 //! could not order a list consistently; steps are.) Firmness and balance are compared at the
@@ -201,7 +202,7 @@ fn candidates(part: &Part, d: &Diagram, a: &Analysis, alpha_lo: f64) -> Vec<Cand
         .iter()
         .filter(|r| matches!(r.label, Label::Grasp { .. }))
         .filter_map(|r| {
-            let (c, m) = r.region.best_move()?;
+            let best = r.region.best_move(r.final_phi)?;
             // Every grasp region is labelled from one seek line of this analysis (its pair,
             // at its final phi); a region without one would have no grasp to rate, and is
             // left out rather than ranked on a made-up quality.
@@ -216,9 +217,9 @@ fn candidates(part: &Part, d: &Diagram, a: &Analysis, alpha_lo: f64) -> Vec<Cand
                 label: r.label,
                 final_phi: r.final_phi,
                 area_deg2: r.region.area(),
-                phi: norm360(c[1]),
-                delta: c[0],
-                margin_deg: m,
+                phi: norm360(best.phi),
+                delta: best.delta,
+                margin_deg: best.margin,
                 quality: quality(part, seek, alpha_lo),
                 rank: 0,
                 overall_rank: 0,

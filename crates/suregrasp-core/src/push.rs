@@ -168,6 +168,37 @@ impl Band {
     pub fn c_max(&self, delta: f64) -> f64 {
         self.t_max(delta).clamp(self.lo, self.hi)
     }
+    /// The friction angles of the interval for which the band turns down just above its
+    /// bottom at `delta` (`T > lo`), as a closed interval, or `None`. At a fixed delta the
+    /// condition is a half-line in alpha: `alpha > lo - phi_c` when `delta + phi_c - 90 > lo`,
+    /// else `alpha < phi_c - lo` (the clamp's lower or upper limit decides).
+    pub(crate) fn down_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        let x = delta + self.phi_c - 90.0;
+        if x > self.lo {
+            let c = self.lo - self.phi_c;
+            (c < self.alpha_hi).then(|| (c.max(self.alpha_lo), self.alpha_hi))
+        } else {
+            let c = self.phi_c - self.lo;
+            (c > self.alpha_lo).then(|| (self.alpha_lo, c.min(self.alpha_hi)))
+        }
+    }
+    /// The friction angles for which the band turns up just below its top at `delta`
+    /// (`T < hi`): `alpha > phi_c - hi` when `delta + phi_c - 90 < hi`, else
+    /// `alpha < hi - phi_c`.
+    pub(crate) fn up_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        let x = delta + self.phi_c - 90.0;
+        if x < self.hi {
+            let c = self.phi_c - self.hi;
+            (c < self.alpha_hi).then(|| (c.max(self.alpha_lo), self.alpha_hi))
+        } else {
+            let c = self.hi - self.phi_c;
+            (c > self.alpha_lo).then(|| (self.alpha_lo, c.min(self.alpha_hi)))
+        }
+    }
+    /// `T_V(delta)` for the friction angle `alpha`.
+    pub(crate) fn t_at(&self, delta: f64, alpha: f64) -> f64 {
+        (delta + self.phi_c - 90.0).clamp(self.phi_c - alpha, self.phi_c + alpha)
+    }
     /// Deltas where `c_min` or `c_max` bends, in `(0, 180)`.
     fn bends(&self) -> impl Iterator<Item = f64> + '_ {
         let mut v = vec![
@@ -237,6 +268,9 @@ enum Prop {
     MaybeDown,
     SureUp,
     MaybeUp,
+    /// The band's alpha sets change form here (`delta + phi_c - 90` passes `lo` or `hi`)
+    /// without a set changing: stability for *some* friction value is re-evaluated.
+    Form,
 }
 
 struct Sweep<'a> {
@@ -261,7 +295,7 @@ impl Sweep<'_> {
             Prop::SureDown => &mut self.sure_down,
             Prop::MaybeDown => &mut self.maybe_down,
             Prop::SureUp => &mut self.sure_up,
-            Prop::MaybeUp => &mut self.maybe_up,
+            Prop::MaybeUp | Prop::Form => &mut self.maybe_up,
         }
     }
     fn below(&self, e: usize) -> usize {
@@ -270,8 +304,20 @@ impl Sweep<'_> {
     fn is_stable(&self, e: usize) -> bool {
         self.sure_down.contains(&e) && self.sure_up.contains(&self.below(e))
     }
-    fn is_maybe_stable(&self, e: usize) -> bool {
-        self.maybe_down.contains(&e) && self.maybe_up.contains(&self.below(e))
+    /// Stable for some friction value of the interval at `probe` (a delta inside the current
+    /// strip): one value must make band `e` turn down above the edge and the band below turn
+    /// up below it at once.
+    fn is_maybe_stable(&self, e: usize, probe: f64) -> bool {
+        if !(self.maybe_down.contains(&e) && self.maybe_up.contains(&self.below(e))) {
+            return false;
+        }
+        match (
+            self.bands[e].down_alphas(probe),
+            self.bands[self.below(e)].up_alphas(probe),
+        ) {
+            (Some((a, b)), Some((c, d))) => a.max(c) <= b.min(d),
+            _ => false,
+        }
     }
     /// Top of the region of a stable edge at position `e`: the first band at or above it that
     /// may turn up (its `c_min`).
@@ -335,6 +381,30 @@ pub fn push_stability(part: &Part) -> Diagram {
 /// holds the deltas where no edge is stable for any value. With `alpha_lo == alpha_hi` this is
 /// [`push_stability`].
 pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagram {
+    push_stability_regions(part, alpha_lo, alpha_hi).0
+}
+
+/// One edge's push-stability region with phi unwrapped around the edge-flat line: `xi` (in
+/// `[0, 360)`) lies inside it at every delta where the edge is stable, and each start's
+/// trajectory runs straight to `xi` in this branch. The combined diagrams clip trajectories to
+/// squeeze basins in this branch (on the cylinder the region alone would not say which way
+/// round a start turns).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PushRegion {
+    /// 0-based edge index.
+    pub edge: usize,
+    /// `xi` of the edge, degrees in `[0, 360)`.
+    pub xi: f64,
+    /// The region's trapezoids, phi unwrapped around `xi` (not canonical).
+    pub traps: Vec<Trapezoid>,
+}
+
+/// [`push_stability_robust`] and each edge's region unwrapped around its edge-flat line.
+pub fn push_stability_regions(
+    part: &Part,
+    alpha_lo: f64,
+    alpha_hi: f64,
+) -> (Diagram, Vec<PushRegion>) {
     let bands = bands_robust(part, alpha_lo, alpha_hi);
     let n = bands.len();
     let mut sweep = Sweep {
@@ -367,16 +437,26 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
                 events.push((d, b, p));
             }
         }
+        if alpha_lo != alpha_hi {
+            for d in [band.lo - band.phi_c + 90.0, band.hi - band.phi_c + 90.0] {
+                if d > 0.0 && d < 180.0 {
+                    events.push((d, b, Prop::Form));
+                }
+            }
+        }
     }
+    events.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.2.cmp(&b.2)));
+    // A delta inside the strip that follows an event batch ending at index `j`.
+    let probe_after = |d: f64, j: usize| 0.5 * (d + events.get(j).map_or(180.0, |e| e.0));
+    let first_probe = probe_after(0.0, 0);
     for e in 0..n {
         if sweep.is_stable(e) {
             sweep.stable.insert(e);
         }
-        if sweep.is_maybe_stable(e) {
+        if sweep.is_maybe_stable(e, first_probe) {
             sweep.maybe_stable.insert(e);
         }
     }
-    events.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.2.cmp(&b.2)));
 
     // Open regions by edge position: their pieces so far.
     let mut open: std::collections::HashMap<usize, Vec<Piece>> = Default::default();
@@ -425,8 +505,10 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
             match p {
                 Prop::SureDown | Prop::MaybeDown => sweep.set(p).insert(b),
                 Prop::SureUp | Prop::MaybeUp => sweep.set(p).remove(&b),
+                Prop::Form => false,
             };
         }
+        let probe = probe_after(d, j);
         for &(_, b, _) in batch {
             for e in [b, (b + 1) % n] {
                 if sweep.is_stable(e) {
@@ -434,7 +516,7 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
                 } else {
                     sweep.stable.remove(&e);
                 }
-                if sweep.is_maybe_stable(e) {
+                if sweep.is_maybe_stable(e, probe) {
                     sweep.maybe_stable.insert(e);
                 } else {
                     sweep.maybe_stable.remove(&e);
@@ -500,6 +582,8 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
     done.sort_by_key(|(e, _)| edge_of(*e));
 
     let mut regions = Vec::new();
+    let mut unwrapped = Vec::new();
+    let mut by_edge: std::collections::BTreeMap<usize, Vec<Trapezoid>> = Default::default();
     let mut boundaries = Vec::new();
     for (e, pieces) in &done {
         let edge = edge_of(*e);
@@ -518,14 +602,32 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
             );
             cuts.sort_by(f64::total_cmp);
             cuts.dedup_by(|a, b| (*a - *b).abs() <= ANGLE_TOL_DEG);
+            // The region's bottom and top on the same band a turn apart: the edge is the only
+            // one reached, from both sides of that band's divergent line (or strip), so every
+            // start reaches it whatever the friction: the whole circle. (With a friction
+            // interval the strip between the two is not left out: both ways lead here.)
+            let whole =
+                p.lower.band == p.upper.band && (p.upper.shift - p.lower.shift - 360.0).abs() < 1.0;
             for w in cuts.windows(2) {
+                let (lo0, lo1) = (
+                    lb.c_max(w[0]) + p.lower.shift,
+                    lb.c_max(w[1]) + p.lower.shift,
+                );
                 let t = Trapezoid {
                     d0: w[0],
                     d1: w[1],
-                    lo0: lb.c_max(w[0]) + p.lower.shift,
-                    lo1: lb.c_max(w[1]) + p.lower.shift,
-                    hi0: ub.c_min(w[0]) + p.upper.shift,
-                    hi1: ub.c_min(w[1]) + p.upper.shift,
+                    lo0,
+                    lo1,
+                    hi0: if whole {
+                        lo0 + 360.0
+                    } else {
+                        ub.c_min(w[0]) + p.upper.shift
+                    },
+                    hi1: if whole {
+                        lo1 + 360.0
+                    } else {
+                        ub.c_min(w[1]) + p.upper.shift
+                    },
                 };
                 // A divergent line is the top of one region and the bottom of the next; with a
                 // friction interval the two differ and both are drawn.
@@ -567,11 +669,16 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
                 [last.d1, last.hi1],
             ));
         }
+        by_edge.entry(edge).or_default().extend(traps);
+    }
+    for (edge, traps) in by_edge {
+        let xi = norm360(part.xi(edge));
         regions.push(LabelledRegion {
             label: Label::Edge { edge },
-            final_phi: norm360(part.xi(edge)),
-            region: Region::new(traps),
+            final_phi: xi,
+            region: Region::new(traps.clone()),
         });
+        unwrapped.push(PushRegion { edge, xi, traps });
     }
     let boundaries = boundaries.into_iter().flatten().collect();
     rolling.retain(|(a, b)| b - a > ANGLE_TOL_DEG);
@@ -579,15 +686,18 @@ pub fn push_stability_robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Diagr
         regions.push(LabelledRegion {
             label: Label::Rolls,
             final_phi: f64::NAN,
-            region: Region::periodic_strips(&rolling),
+            region: Region::full_strips(&rolling),
         });
     }
-    Diagram {
-        kind: DiagramKind::PushStability,
-        alpha: alpha_lo,
-        regions,
-        boundaries,
-    }
+    (
+        Diagram {
+            kind: DiagramKind::PushStability,
+            alpha: alpha_lo,
+            regions,
+            boundaries,
+        },
+        unwrapped,
+    )
 }
 
 #[cfg(test)]

@@ -184,8 +184,12 @@ pub struct RegionReport {
     pub final_phi: Option<f64>,
     /// Area, square degrees.
     pub area_deg2: f64,
-    /// Outline polygons, `[delta, phi]` points, counter-clockwise, phi in `[0, 360]`.
+    /// Outline polygons, `[delta, phi]` points, counter-clockwise, phi in `[0, 360]`: one per
+    /// connected piece of the strip (a piece crossing `phi = 0` comes as two).
     pub polygons: Vec<Vec<[f64; 2]>>,
+    /// Holes in those polygons, clockwise; absent when there are none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub holes: Vec<Vec<[f64; 2]>>,
 }
 
 /// A diagram in JSON.
@@ -218,6 +222,7 @@ impl DiagramReport {
                     final_phi: r.final_phi.is_finite().then_some(r.final_phi),
                     area_deg2: r.region.area(),
                     polygons: r.region.polygons(),
+                    holes: r.region.holes(),
                 })
                 .collect(),
             boundaries: diagram.boundaries.clone(),

@@ -1,17 +1,28 @@
 //! Guaranteed moves under bounded uncertainty (Section VI, Figures 3, 59-65).
 //!
-//! A move is guaranteed for a label iff its outcome is that label for every friction
-//! coefficient in `[mu_min, mu_max]` and for every start in the uncertainty rectangle around
-//! it: `delta +- U_delta` (motion direction) and `phi +- (U_phi + U_ori)` (gripper orientation
-//! plus part orientation, which both shift phi). Computed exactly in two steps:
+//! **The model.** The friction coefficient is unknown, anywhere in `[mu_min, mu_max]`, but
+//! fixed during a motion (the paper's reading of `U_mu`); the gripper orientation, the part's
+//! orientation and the motion direction are off by at most `U_phi`, `U_ori`, `U_delta`. A move
+//! is guaranteed for a label iff its outcome is that label for every friction coefficient in
+//! the interval and for every start in the uncertainty rectangle around it: `delta +-
+//! U_delta` and `phi +- (U_phi + U_ori)` (gripper and part orientation both shift phi).
+//! Friction that changes *during* a motion is not modelled. Computed exactly in two steps:
 //!
-//! 1. **Friction interval, by robust flows** (not by shrinking): the push flow is taken as
-//!    surely down below `t_min` and surely up above `t_max` of each band
+//! 1. **Friction interval, by outcome sets** (not by shrinking): a start's outcome is the set
+//!    of what it reaches over the interval. Push-stability: the flow is surely down below
+//!    `t_min` and surely up above `t_max` of each band
 //!    ([`crate::push::push_stability_robust`]), so an edge whose stability depends on the
-//!    friction (the paper's indeterminate stability, Figure 63) bounds no region of its own and
-//!    is not crossed; squeeze seek lines must wedge for the lowest friction, avoidance regions
-//!    take the highest friction's extent, and an edge pair that wedges for some friction only is
-//!    a trap that bounds basins ([`crate::squeeze::seek_avoidance_robust`]).
+//!    friction (the paper's indeterminate stability, Figure 63) bounds no region of its own,
+//!    and a start inside an indeterminate strip, whose two sides reach different edges, is in
+//!    no region; where both sides reach the same edge it is in that edge's region. Push-grasp,
+//!    offset-grasp and squeeze-grasp: a start is guaranteed iff for every friction value the
+//!    push ends where squeezing (at that same value) reaches the grasp, so a strip whose every
+//!    side leads to the grasp belongs to the grasp's region ([`crate::outcomes`]): as the
+//!    interval shrinks the regions converge to the nominal ones. Squeezing: seek lines must
+//!    wedge for the lowest friction, basins shrink as the friction grows (avoidance regions
+//!    widen, edge pairs that wedge for part of the interval become traps), so the basin that
+//!    holds for every value is the highest friction's ([`crate::squeeze::seek_avoidance_robust`],
+//!    [`crate::squeeze::BasinFamily`]).
 //! 2. **Orientation and direction, by erosion**: each label's region is eroded by the rectangle
 //!    ([`crate::region::Region::erode`]): a move survives iff the whole rectangle around it lies
 //!    in the region of the same label. A move whose delta interval leaves `(0, 180)` is not
@@ -19,10 +30,11 @@
 //!
 //! **Where this differs from the paper's procedure.** Brost shrinks each region of the nominal
 //! diagram by the friction uncertainty as a band around the boundaries that move with `mu`,
-//! then by the rectangle. Step 1 instead recomputes the flow that holds for every `mu`, which is
-//! exact where the paper's shrinking is approximate: a trajectory that crosses an edge line
-//! stable for only some friction values (the part may stop there) is cut at that line here,
-//! and a squeeze pair that wedges for part of the interval is treated as a possible trap. The
+//! then by the rectangle. Step 1 instead computes the outcome for every `mu`, which is exact
+//! where the paper's shrinking is approximate: a trajectory that crosses an edge line stable
+//! for only some friction values (the part may stop there) leads to the grasp only if stopping
+//! there does too; a squeeze pair that wedges for part of the interval is a possible trap; and
+//! a divergent line between two pushes that lead to the same grasp is no boundary of it. The
 //! erosion of step 2 is the paper's, done exactly on the regions' trapezoids.
 //!
 //! # Examples

@@ -1,12 +1,12 @@
 //! `Region::erode` against its definition: a move is in the eroded region iff its whole
 //! rectangle `[delta +- ud] x [phi +- up]` lies in the region. Checked on the regions of real
-//! diagrams of random parts (push-stability regions are single runs; squeeze-grasp regions
-//! split and merge), at random points, by sampling the rectangle on a grid.
+//! diagrams of random parts, at random points of the cylinder, by sampling the rectangle on a
+//! grid (rectangles that cross the seam `phi = 0` included).
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use suregrasp_core::grasp::squeeze_grasp;
+use suregrasp_core::grasp::{push_grasp, squeeze_grasp};
 use suregrasp_core::push::push_stability;
 use suregrasp_core::region::Region;
 
@@ -29,12 +29,12 @@ fn rectangle_inside(r: &Region, d: f64, p: f64, ud: f64, up: f64, k: usize) -> b
 fn check(r: &Region, ud: f64, up: f64, rng: &mut StdRng) -> Result<usize, TestCaseError> {
     let e = r.erode(ud, up);
     prop_assert!(e.area() <= r.area() + 1e-6);
-    let Some((lo, hi)) = r.phi_range() else {
+    if r.is_empty() {
         return Ok(0);
-    };
+    }
     let mut checked = 0;
     for _ in 0..60 {
-        let (d, p) = (rng.random_range(0.0..180.0), rng.random_range(lo..hi));
+        let (d, p) = (rng.random_range(0.0..180.0), rng.random_range(0.0..360.0));
         let dist = e.margin(d, p);
         if e.contains(d, p) {
             if dist > 1e-6 {
@@ -77,11 +77,10 @@ proptest! {
         part in random_part(3..9, 0.0..1.0), ud in 0.0f64..12.0, up in 0.0f64..25.0, seed in any::<u64>()
     ) {
         let mut rng = StdRng::seed_from_u64(seed);
-        for d in [push_stability(&part), squeeze_grasp(&part)] {
+        // Push-stability (including whole-circle rolling strips), squeeze-grasp (split and
+        // merged cross-sections) and push-grasp regions (which often cross the seam).
+        for d in [push_stability(&part), squeeze_grasp(&part), push_grasp(&part)] {
             for lr in &d.regions {
-                if lr.region.is_periodic() {
-                    continue;
-                }
                 check(&lr.region, ud, up, &mut rng)?;
             }
         }

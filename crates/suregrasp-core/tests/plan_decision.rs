@@ -199,10 +199,8 @@ proptest! {
             };
             prop_assert_eq!(d.regions[i].label, c.label);
             prop_assert!(d.margin(c.delta, c.phi) >= c.margin_deg - 1e-6,
-                "{} {:?} at ({}, {}): margin {} avoiding e{}, {} without; region {:?}; plain {:?}",
-                kind, c.label, c.delta, c.phi, c.margin_deg, k + 1, d.margin(c.delta, c.phi),
-                p.diagrams.iter().find(|d| d.kind.name() == kind).unwrap().regions.iter().find(|r| r.label == c.label).unwrap().region.phi_range(),
-                d.regions[i].region.phi_range());
+                "{} {:?} at ({}, {}): margin {} avoiding e{}, {} without",
+                kind, c.label, c.delta, c.phi, c.margin_deg, k + 1, d.margin(c.delta, c.phi));
         }
     }
 

@@ -123,3 +123,46 @@ fn triangle_friction_interval_of_figure_3_keeps_every_edge() {
     let total: f64 = robust.regions.iter().map(|r| r.region.area()).sum();
     assert!(total < 180.0 * 360.0 - 1.0);
 }
+
+/// Regression (found by the continuity test): where one edge is the only stable one, its
+/// region covers the whole circle, its own divergent line inside it; under a friction interval
+/// that line becomes a strip whose pushes turn either way, and both ways end on that edge, so
+/// the strip belongs to the region (it was left out, leaving a hairline boundary that cut the
+/// margins of moves around it).
+#[test]
+fn lone_stable_edge_keeps_its_divergent_strip() {
+    let (p, _) = Part::new(
+        "lone",
+        &[
+            [0.8588459808767076, 0.906085931695328],
+            [-0.9850351659196535, 0.3133136950347808],
+            [-1.7380485068592175, 0.0],
+            [-1.1847961320280547, -0.8702840214569494],
+            [-0.2261369994216485, -0.9348873232140719],
+            [0.0844337125879701, -0.6077378279467909],
+        ],
+        Some([-0.5715959195277935, 0.016626590236521663]),
+        0.6578832880084543,
+    )
+    .unwrap();
+    let (lo, hi) = (p.mu(), p.mu() + 0.05);
+    let d = push_stability_robust(&p, friction_angle(lo), friction_angle(hi));
+    let e1 = d
+        .regions
+        .iter()
+        .find(|r| r.label == Label::Edge { edge: 0 })
+        .unwrap();
+    // Below delta 56 the whole circle settles on e1, the strip around phi 42.6 included.
+    for phi in [42.0, 42.6, 43.0, 200.0] {
+        assert!(e1.region.contains(30.0, phi), "phi {phi}");
+        for k in 0..5 {
+            let mu = lo + (hi - lo) * k as f64 / 4.0;
+            assert_eq!(
+                oracle(&p, mu, phi, 30.0),
+                Some(Label::Edge { edge: 0 }),
+                "phi {phi} mu {mu}"
+            );
+        }
+    }
+    assert!((e1.region.margin(15.0, 30.0) - 15.0).abs() < 1e-9);
+}

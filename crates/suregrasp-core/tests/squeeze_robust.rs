@@ -170,3 +170,100 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(Config {
+        cases: 40,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Off)),
+        ..Config::default()
+    })]
+
+    /// Moves whose push outcome depends on the friction (inside an indeterminate strip: in no
+    /// region of the robust push-stability diagram) but that the combined diagrams guarantee
+    /// because every outcome leads to the grasp: checked at nine friction values across the
+    /// interval, every execution the diagram promises.
+    #[test]
+    fn indeterminate_pushes_that_lead_to_one_grasp(
+        part in random_part(3..8, 0.0..0.8), w in 0.01f64..0.4, seed in any::<u64>()
+    ) {
+        let u = Uncertainty { mu_max: part.mu() + w, ..Uncertainty::exact(part.mu()) };
+        let push = guaranteed(&part, DiagramKind::PushStability, &u);
+        let mus: Vec<f64> = (0..9).map(|k| u.mu_min + w * k as f64 / 8.0).collect();
+        let mut rng = StdRng::seed_from_u64(seed);
+        for kind in [DiagramKind::PushGrasp, DiagramKind::OffsetGrasp, DiagramKind::SqueezeGrasp] {
+            let d = guaranteed(&part, kind, &u);
+            let mut checked = 0;
+            for _ in 0..400 {
+                if checked >= 4 {
+                    break;
+                }
+                let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
+                let Location::Inside(i) = d.locate(delta, phi) else { continue };
+                if push.regions.iter().any(|r| r.region.contains(delta, phi)) {
+                    continue; // the push outcome is certain here: not the case under test
+                }
+                if d.regions[i].region.margin(delta, phi) < 0.01 {
+                    continue;
+                }
+                let (want, final_phi) = (d.regions[i].label, d.regions[i].final_phi);
+                for &mu in &mus {
+                    for (first, delay, got) in outcomes(kind, &part, mu, delta, phi, &mut rng) {
+                        prop_assert!(agrees(want, final_phi, got),
+                            "{:?}: indeterminate push ({}, {}) labelled {:?}: mu {} {:?} first, {:?}: {:?}",
+                            kind, delta, phi, want, mu, first, delay, got);
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+}
+
+/// Regression (found by the golden comparison of the exact outcome sets): a seek line exactly
+/// at the start of a (V-V) avoidance region (the avoidance region's end `phi_s - alpha` reaches
+/// the seek line inside the friction interval) is still in its own basin, so the pushes that
+/// settle on its edge keep their push-grasp.
+#[test]
+fn seek_line_at_the_start_of_an_avoidance_region_keeps_its_push_grasp() {
+    let (p, _) = Part::new(
+        "random324",
+        &[
+            [-0.4343787404158519, -0.775664060901565],
+            [1.5367195879771023, -0.8583032719601373],
+            [1.491210512865492, 0.011746012581979048],
+            [0.5963510480506944, 0.41852410667391826],
+            [-0.9315027891087642, 0.9378123801624585],
+            [-1.6361589385316266, -0.36871549934416503],
+        ],
+        Some([-0.8976615263780894, 0.17118242277677442]),
+        0.15,
+    )
+    .unwrap();
+    let u = Uncertainty {
+        mu_max: 0.35,
+        ..Uncertainty::exact(0.15)
+    };
+    let d = guaranteed(&p, DiagramKind::PushGrasp, &u);
+    let e6 = suregrasp_core::contact_pairs::Feature::Edge(5);
+    let r = d
+        .regions
+        .iter()
+        .find(|r| matches!(r.label, suregrasp_core::diagram::Label::Grasp { plane1, .. } if plane1 == e6))
+        .expect("the (e6,V5) push-grasp survives");
+    assert!(r.region.area() > 20000.0, "{}", r.region.area());
+    let mut rng = StdRng::seed_from_u64(3);
+    for (delta, phi) in [(40.0, 10.0), (120.0, 355.0), (90.0, 20.0)] {
+        assert!(
+            d.locate(delta, phi) != Location::Boundary,
+            "({delta}, {phi})"
+        );
+        for mu in [0.15, 0.2, 0.25, 0.3, 0.35] {
+            for (_, _, got) in outcomes(DiagramKind::PushGrasp, &p, mu, delta, phi, &mut rng) {
+                assert!(
+                    agrees(r.label, r.final_phi, got),
+                    "({delta}, {phi}) mu {mu}: {got:?}"
+                );
+            }
+        }
+    }
+}

@@ -125,8 +125,8 @@ fn figure_3_setting_leaves_guaranteed_squeeze_moves() {
         d.regions.iter().map(|r| r.label).collect::<Vec<_>>()
     );
     for r in &d.regions {
-        let (c, m) = r.region.best_move().unwrap();
-        assert!(m > 1.0, "{:?}: best move {c:?} margin {m}", r.label);
+        let b = r.region.best_move(r.final_phi).unwrap();
+        assert!(b.margin > 1.0, "{:?}: best move {b:?}", r.label);
     }
 }
 

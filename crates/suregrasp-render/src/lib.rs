@@ -500,7 +500,8 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
     let mut g = Group::new().set("class", "regions");
     for r in &diagram.regions {
         let mut d = String::new();
-        for poly in r.region.polygons() {
+        // Outer rings and holes in one path, filled even-odd.
+        for poly in r.region.rings() {
             let pts: Vec<[f64; 2]> = poly.iter().map(|&p| screen(p)).collect();
             polygon_d(&mut d, &pts);
         }
@@ -564,6 +565,7 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
                 .set("data-label", label_name(r.label))
                 .set("d", d)
                 .set("fill", fill)
+                .set("fill-rule", "evenodd")
                 // A hairline of the same colour closes anti-aliasing seams between neighbours.
                 .set("stroke", seam_stroke)
                 .set("stroke-width", 0.6)

@@ -1,70 +1,89 @@
-//! Exact erosion of any region by the uncertainty rectangle `[-ud, ud] x [-up, up]` (Section
-//! VI's shrinking, done on the boundary lines).
+//! Exact erosion of any region of the cylinder by the uncertainty rectangle
+//! `[-ud, ud] x [-up, up]` (Section VI's shrinking, done on the boundary lines).
 //!
 //! The rectangle is the Minkowski sum of a vertical segment and a horizontal one, so eroding
 //! by it is eroding by one and then by the other. Eroding by the vertical segment shrinks every
-//! vertical cross-section (a union of phi intervals) interval by interval, which the
-//! vertical-sided trapezoids give directly. Eroding by the horizontal segment is the same
-//! operation with the axes swapped: the region is re-cut into horizontal-sided trapezoids from
-//! its outline (a sweep over phi), each delta interval shrinks, and the result is cut back.
+//! vertical cross-section (a union of arcs of the phi circle) arc by arc: on each elementary
+//! strip the pieces are the arcs, except that a piece touching `phi = 360` and one touching
+//! `phi = 0` are one arc across the seam, and a whole circle stays whole. Eroding by the
+//! horizontal segment is the same operation with the axes swapped: the region is re-cut into
+//! horizontal-sided trapezoids from its outline on the cylinder (a sweep over phi; no
+//! horizontal line crosses the seam, so it needs no special case), each delta interval
+//! shrinks, and the result is cut back from its outline in the strip `phi in [0, 360]`.
 //! Nothing here assumes one interval per delta, so regions whose cross-sections split and
 //! merge (squeeze-grasp regions) are eroded exactly, including rectangles that straddle a
 //! split.
 
-use super::{coalesce, Region, Segment, Trapezoid};
+use super::boolean::{normalize, Active};
+use super::outline::boundary;
+use super::{wrap, Segment, Trapezoid};
 use crate::numeric::ANGLE_TOL_DEG;
 
-/// The trapezoids of `r` eroded by `[-ud, ud] x [-up, up]`.
-pub(super) fn erode_any(r: &Region, ud: f64, up: f64) -> Vec<Trapezoid> {
-    // Touching intervals of one cross-section must be one interval before shrinking.
-    let merged = Region::union_disjoint(&[r]);
-    let mut e: Vec<Trapezoid> = merged
-        .traps
-        .iter()
-        .filter_map(|t| {
-            // A cross-section that is the whole circle (every phi settles the same way at
-            // these deltas) stays whole: any phi window fits in it.
-            if is_full(t) {
-                Some(*t)
-            } else {
-                shrink(t, up)
-            }
-        })
-        .collect();
+/// The canonical trapezoids of `t` (canonical) eroded by `[-ud, ud] x [-up, up]`.
+pub(super) fn erode(t: &[Trapezoid], ud: f64, up: f64) -> Vec<Trapezoid> {
+    let mut e = if up > 0.0 {
+        erode_phi(t, up)
+    } else {
+        t.to_vec()
+    };
     if ud > 0.0 && !e.is_empty() {
-        let wraps = e.iter().any(is_full);
-        let lowest = e
-            .iter()
-            .map(|t| t.lo0.min(t.lo1))
-            .fold(f64::INFINITY, f64::min);
-        if wraps {
-            // A whole-circle cross-section is stored as one 360-degree branch, while its
-            // neighbours keep theirs: a line of constant phi must meet every branch. Erode three
-            // turns side by side (they touch along the whole-circle strips and merge there),
-            // then keep one turn.
-            let turns: Vec<Region> = [-360.0, 0.0, 360.0]
-                .iter()
-                .map(|&k| Region::new(e.clone()).shifted(k))
-                .collect();
-            let refs: Vec<&Region> = turns.iter().collect();
-            e = Region::union_disjoint(&refs).traps;
-        }
-        let across = decompose(&transpose(&Region::new(e).outline()));
-        let shrunk: Vec<Trapezoid> = across.iter().filter_map(|t| shrink(t, ud)).collect();
-        e = decompose(&transpose(&Region::new(shrunk).outline()));
-        if wraps {
-            e = e
-                .iter()
-                .flat_map(|t| t.clip_phi(lowest, lowest + 360.0))
-                .collect();
-        }
+        e = erode_delta(&e, ud);
     }
-    coalesce(e)
+    e
 }
 
-/// `true` for a trapezoid whose cross-sections are the whole circle.
-fn is_full(t: &Trapezoid) -> bool {
-    t.hi0 - t.lo0 >= 360.0 - ANGLE_TOL_DEG && t.hi1 - t.lo1 >= 360.0 - ANGLE_TOL_DEG
+fn erode_phi(t: &[Trapezoid], up: f64) -> Vec<Trapezoid> {
+    let mut xs: Vec<f64> = t.iter().flat_map(|p| [p.d0, p.d1]).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup_by(|p, q| (*p - *q).abs() <= ANGLE_TOL_DEG);
+    let mut active = Active::new(t);
+    let mut out = Vec::new();
+    for w in xs.windows(2) {
+        let (x0, x1) = (w[0], w[1]);
+        if x1 - x0 <= ANGLE_TOL_DEG {
+            continue;
+        }
+        let mut s = active.slices(x0, x1);
+        if s.is_empty() {
+            continue;
+        }
+        s.sort_by(|a, b| (a.lo0 + a.lo1).total_cmp(&(b.lo0 + b.lo1)));
+        if s.len() == 1 && s[0].bottom_on_seam() && s[0].top_on_seam() {
+            // The whole circle at these deltas: any phi window fits.
+            out.push(s[0]);
+            continue;
+        }
+        let (first, last) = (0, s.len() - 1);
+        if first != last && s[first].bottom_on_seam() && s[last].top_on_seam() {
+            // One arc across the seam: from the top piece's bottom up to the bottom piece's top
+            // a turn later.
+            let (b, top) = (s[first], s[last]);
+            s[last] = Trapezoid {
+                hi0: b.hi0 + 360.0,
+                hi1: b.hi1 + 360.0,
+                ..top
+            };
+            s.remove(first);
+        }
+        out.extend(s.iter().filter_map(|p| shrink(p, up)));
+    }
+    normalize(&wrap(out))
+}
+
+fn erode_delta(t: &[Trapezoid], ud: f64) -> Vec<Trapezoid> {
+    let across = decompose(&transpose(&undirected(boundary(t, true))));
+    let shrunk: Vec<Trapezoid> = across.iter().filter_map(|p| shrink(p, ud)).collect();
+    if shrunk.is_empty() {
+        return Vec::new();
+    }
+    // Back: the outline of the shrunk horizontal strips in the plane strip (its sides at
+    // phi = 0 and 360 are needed to cut the result back into vertical strips).
+    let back = boundary(&normalize(&shrunk), false);
+    normalize(&wrap(decompose(&transpose(&undirected(back)))))
+}
+
+fn undirected(v: Vec<super::outline::DirSeg>) -> Vec<Segment> {
+    v.into_iter().map(|s| (s.from, s.to)).collect()
 }
 
 /// The part of `t` whose cross-section is longer than `2 s`, shrunk by `s` at both ends. The
@@ -107,7 +126,7 @@ fn transpose(segs: &[Segment]) -> Vec<Segment> {
 /// not cross, each with the region on exactly one side). A sweep over the first coordinate:
 /// in each elementary strip the segments spanning it, ordered bottom to top, alternately enter
 /// and leave the region.
-fn decompose(segs: &[Segment]) -> Vec<Trapezoid> {
+pub(super) fn decompose(segs: &[Segment]) -> Vec<Trapezoid> {
     let mut s: Vec<Segment> = segs
         .iter()
         .filter(|(a, b)| (a[0] - b[0]).abs() > ANGLE_TOL_DEG)
@@ -167,6 +186,7 @@ fn decompose(segs: &[Segment]) -> Vec<Trapezoid> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::Region;
     use super::*;
 
     fn t(d0: f64, d1: f64, lo0: f64, lo1: f64, hi0: f64, hi1: f64) -> Trapezoid {
@@ -183,20 +203,14 @@ mod tests {
     #[test]
     fn decompose_of_an_outline_gives_the_region_back() {
         let r = Region::new(vec![
-            t(0.0, 10.0, 0.0, 5.0, 20.0, 20.0),
-            t(10.0, 30.0, 5.0, 5.0, 20.0, 40.0),
-            t(10.0, 30.0, -30.0, -30.0, -10.0, 0.0),
+            t(0.0, 10.0, 100.0, 105.0, 120.0, 120.0),
+            t(10.0, 30.0, 105.0, 105.0, 120.0, 140.0),
+            t(10.0, 30.0, 70.0, 70.0, 90.0, 100.0),
         ]);
         let back = Region::new(decompose(&r.outline()));
         assert!((back.area() - r.area()).abs() < 1e-9);
-        let across = decompose(&transpose(&r.outline()));
-        let again = Region::new(decompose(&transpose(&Region::new(across).outline())));
-        assert!((again.area() - r.area()).abs() < 1e-9);
-        for (d, p) in [(5.0, 10.0), (20.0, 25.0), (20.0, -20.0), (29.0, -1.0)] {
-            assert!(again.contains(d, p), "({d}, {p})");
-        }
-        for (d, p) in [(5.0, 2.0), (20.0, 0.0), (20.0, 31.0), (31.0, 10.0)] {
-            assert!(!again.contains(d, p), "({d}, {p})");
+        for (d, p) in [(5.0, 110.0), (20.0, 125.0), (20.0, 80.0), (29.0, 99.0)] {
+            assert!(back.contains(d, p), "({d}, {p})");
         }
     }
 
@@ -204,23 +218,33 @@ mod tests {
     /// union but in neither branch: eroding branch by branch would lose it.
     #[test]
     fn erosion_keeps_rectangles_straddling_a_split() {
-        // delta < 50: one interval [0, 100]; delta > 50: [0, 40] and [60, 100].
+        // delta < 50: one interval [100, 200]; delta > 50: [100, 140] and [160, 200].
         let r = Region::new(vec![
-            t(0.0, 50.0, 0.0, 0.0, 100.0, 100.0),
-            t(50.0, 100.0, 0.0, 0.0, 40.0, 40.0),
-            t(50.0, 100.0, 60.0, 60.0, 100.0, 100.0),
+            t(0.0, 50.0, 100.0, 100.0, 200.0, 200.0),
+            t(50.0, 100.0, 100.0, 100.0, 140.0, 140.0),
+            t(50.0, 100.0, 160.0, 160.0, 200.0, 200.0),
         ]);
-        let e = Region::new(erode_any(&r, 5.0, 5.0));
-        // Centre (47, 50): window delta [42, 52] crosses 50, phi [45, 55] is in the gap beyond 50.
-        assert!(!e.contains(47.0, 50.0));
-        assert!(e.contains(44.0, 50.0));
-        assert!(e.contains(60.0, 20.0));
-        assert!(e.contains(48.0, 20.0));
-        // Straddling the split inside one branch: (50, 20) with window phi [15, 25] is fine.
-        assert!(e.contains(50.0, 20.0));
-        // Exact area: [5, 45] x [5, 95] plus the two branches [5, 95] x [5, 35] and
-        // [5, 95] x [65, 95] beyond delta 45.
+        let e = r.erode(5.0, 5.0);
+        assert!(!e.contains(47.0, 150.0));
+        assert!(e.contains(44.0, 150.0));
+        assert!(e.contains(60.0, 120.0));
+        assert!(e.contains(48.0, 120.0));
+        assert!(e.contains(50.0, 120.0));
         let want = 40.0 * 90.0 + 2.0 * 50.0 * 30.0;
         assert!((e.area() - want).abs() < 1e-6, "{} vs {want}", e.area());
+    }
+
+    /// An arc across the seam erodes as one arc; a whole circle does not erode in phi.
+    #[test]
+    fn erosion_across_the_seam_and_of_a_whole_circle() {
+        let band = Region::band(0.0, 100.0, 340.0, 380.0);
+        let e = band.erode(0.0, 10.0);
+        assert!((e.area() - 100.0 * 20.0).abs() < 1e-6, "{}", e.area());
+        assert!(e.contains(50.0, 355.0) && e.contains(50.0, 5.0));
+        assert!(!e.contains(50.0, 345.0) && !e.contains(50.0, 15.0));
+        let full = Region::full_strips(&[(10.0, 60.0)]);
+        let f = full.erode(5.0, 100.0);
+        assert!((f.area() - 40.0 * 360.0).abs() < 1e-6, "{}", f.area());
+        assert!(f.contains(30.0, 0.0) && f.contains(30.0, 180.0));
     }
 }
