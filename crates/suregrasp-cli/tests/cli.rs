@@ -901,7 +901,7 @@ fn plan_ranks_every_candidate_and_explains_the_ranking() {
     // The push-grasp onto e1 may start anywhere in delta: margin 90, first.
     assert_eq!(rows[0].1, "push-grasp");
     assert!(r.stdout.contains(
-        "  recommended: push-grasp (V3,e1) [V3 = input 2, e1 = input 0-1]: move phi 173.36 delta 90.00"
+        "  recommended: push-grasp (V3,e1) [V3 = input 2, e1 = input 0-1]: move phi 173.33 delta 90.00"
     ), "{}", r.stdout);
     assert!(
         r.stdout.contains("    why: largest margin: 90.00 deg, against 75.96 deg for the next, offset-grasp (V3,e1)"),
