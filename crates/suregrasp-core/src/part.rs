@@ -33,6 +33,17 @@ use crate::numeric::{
 };
 use serde::Serialize;
 
+/// The largest coordinate magnitude accepted. Areas and centroids use squares and cubes of
+/// lengths, and the exact predicates split products further: beyond this they overflow a
+/// 64-bit float (1e308) and the outline would be judged on infinities. (A limit on the input,
+/// not a tolerance, so it lives here rather than in `numeric`.)
+pub const MAX_COORD: f64 = 1e100;
+/// The smallest outline accepted (bounding-box diagonal): below it cubes of lengths underflow.
+pub const MIN_SIZE: f64 = 1e-100;
+/// Fewer significant digits than this for the outline's shape (its size against the spacing
+/// of 64-bit floats at its largest coordinate) get a [`PartWarning::Imprecise`].
+pub const MIN_DIGITS: f64 = 6.0;
+
 /// Why a part description was rejected. Each variant names the field at fault
 /// ([`PartError::field`]); the `Display` text is the message shown to users.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -58,6 +69,28 @@ pub enum PartError {
     /// mu is negative or not finite.
     #[error("the friction coefficient must be a finite number >= 0, got {mu}")]
     BadMu { mu: f64 },
+    /// A coordinate beyond [`MAX_COORD`].
+    #[error("vertex {index} ({}, {}) is too large to compute with: coordinates must lie within +-1e100 (squares and cubes of lengths would overflow a 64-bit float); scale the outline down, any unit will do", show(*x), show(*y))]
+    CoordinateTooLarge { index: usize, x: f64, y: f64 },
+    /// The outline spans less than [`MIN_SIZE`].
+    #[error("the outline is too small to compute with: it spans {}, below 1e-100 (squares and cubes of its lengths would underflow a 64-bit float); scale it up, any unit will do", show(*size))]
+    TooSmall { size: f64 },
+    /// Too few distinct points or zero area, because the coordinates are too large for the
+    /// outline's size to be told apart (see [`PartWarning::Imprecise`]).
+    #[error("at coordinates up to {} a 64-bit float keeps only about {digits:.1} significant digits of an outline {} across, too few to tell its points apart ({found}); subtract a reference point (e.g. the first vertex) from every vertex", show(*max_abs), show(*size))]
+    ShapeLost {
+        max_abs: f64,
+        size: f64,
+        digits: f64,
+        found: String,
+    },
+    /// No COF was given and the default (the area centroid) is on the hull's boundary: the
+    /// outline's fault, not the COF's.
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), lies on the boundary of the convex hull (edge between input vertices {i} and {j}): the outline is too thin for a centre strictly inside; check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOnBoundary { x: f64, y: f64, i: usize, j: usize },
+    /// No COF was given and the default fell outside the hull (rounding, on a sliver).
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), falls outside the convex hull (rounding on a very thin outline); check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOutside { x: f64, y: f64 },
 }
 
 impl PartError {
@@ -66,7 +99,12 @@ impl PartError {
         match self {
             PartError::NonFiniteVertex { .. }
             | PartError::TooFewPoints { .. }
-            | PartError::ZeroArea => "vertices",
+            | PartError::ZeroArea
+            | PartError::CoordinateTooLarge { .. }
+            | PartError::TooSmall { .. }
+            | PartError::ShapeLost { .. }
+            | PartError::DefaultCofOnBoundary { .. }
+            | PartError::DefaultCofOutside { .. } => "vertices",
             PartError::NonFiniteCof { .. }
             | PartError::CofOutside { .. }
             | PartError::CofOnBoundary { .. } => "cof",
@@ -83,6 +121,20 @@ pub enum PartWarning {
     NotConvex { dropped: Vec<usize> },
     /// Input vertices that repeat an earlier point or lie on a straight edge; dropped.
     Redundant { dropped: Vec<usize> },
+    /// The outline crosses or touches itself (these two input edges, each by its start
+    /// vertex): its convex hull is used, and when no COF was given the hull's area centroid is
+    /// the default (the outline's own signed area means nothing then).
+    SelfIntersecting {
+        edges: [[usize; 2]; 2],
+        default_cof: bool,
+    },
+    /// The coordinates are so large for the outline's size that fewer than [`MIN_DIGITS`]
+    /// significant digits describe its shape.
+    Imprecise {
+        max_abs: f64,
+        size: f64,
+        digits: f64,
+    },
 }
 
 impl std::fmt::Display for PartWarning {
@@ -95,6 +147,25 @@ impl std::fmt::Display for PartWarning {
             PartWarning::Redundant { dropped } => write!(
                 f,
                 "input vertices {dropped:?} repeat a point or lie on a straight edge and were dropped"
+            ),
+            PartWarning::SelfIntersecting { edges: [a, b], default_cof } => write!(
+                f,
+                "the outline crosses itself (input edges {}-{} and {}-{} meet): using its convex hull (fingers of infinite extent only touch the hull){}",
+                a[0],
+                a[1],
+                b[0],
+                b[1],
+                if *default_cof {
+                    ", and the hull's area centroid as the default COF"
+                } else {
+                    ""
+                }
+            ),
+            PartWarning::Imprecise { max_abs, size, digits } => write!(
+                f,
+                "the coordinates reach {} for an outline {} across: a 64-bit float keeps only about {digits:.1} significant digits of its shape (fewer than 6), so results may be off; subtract a reference point (e.g. the first vertex) from every vertex",
+                show(*max_abs),
+                show(*size)
             ),
         }
     }
@@ -131,6 +202,15 @@ impl Part {
                 });
             }
         }
+        for (index, p) in outline.iter().enumerate() {
+            if p[0].abs() > MAX_COORD || p[1].abs() > MAX_COORD {
+                return Err(PartError::CoordinateTooLarge {
+                    index,
+                    x: p[0],
+                    y: p[1],
+                });
+            }
+        }
         if !(mu.is_finite() && mu >= 0.0) {
             return Err(PartError::BadMu { mu });
         }
@@ -140,6 +220,34 @@ impl Part {
             }
         }
         let diameter = bbox_diagonal(outline);
+        if diameter > 0.0 && diameter < MIN_SIZE {
+            return Err(PartError::TooSmall { size: diameter });
+        }
+        // How many significant digits the outline's shape keeps: its size against the spacing
+        // of floats at its largest coordinate (at most max_abs * EPSILON).
+        let max_abs = outline
+            .iter()
+            .flat_map(|p| [p[0].abs(), p[1].abs()])
+            .fold(0.0, f64::max);
+        let digits = if diameter > 0.0 {
+            (diameter / (max_abs * f64::EPSILON)).log10()
+        } else {
+            f64::INFINITY
+        };
+        let imprecise = digits < MIN_DIGITS;
+        // Too few points or no area at such a precision is the coordinates' magnitude at fault.
+        let lost = |e: PartError| {
+            if imprecise {
+                PartError::ShapeLost {
+                    max_abs,
+                    size: diameter,
+                    digits: digits.max(0.0),
+                    found: e.to_string(),
+                }
+            } else {
+                e
+            }
+        };
         // Repeated points: keep the first occurrence. A grid of cell size tol*diameter finds
         // near neighbours in linear time (only the 3x3 neighbouring cells can hold one).
         let cell = (DUPLICATE_REL_TOL * diameter).max(f64::MIN_POSITIVE);
@@ -166,18 +274,18 @@ impl Part {
             }
         }
         if distinct.len() < 3 {
-            return Err(PartError::TooFewPoints {
+            return Err(lost(PartError::TooFewPoints {
                 distinct: distinct.len(),
-            });
+            }));
         }
         let hull = convex_hull(outline, &distinct);
         if hull.len() < 3 {
-            return Err(PartError::ZeroArea);
+            return Err(lost(PartError::ZeroArea));
         }
         // Drop nearly-collinear hull vertices (the exact hull already dropped exact ones).
         let hull = drop_collinear(outline, hull);
         if hull.len() < 3 {
-            return Err(PartError::ZeroArea);
+            return Err(lost(PartError::ZeroArea));
         }
         let on_hull: std::collections::HashSet<usize> = hull.iter().copied().collect();
         let mut inside = Vec::new();
@@ -199,30 +307,61 @@ impl Part {
         if !redundant.is_empty() {
             warnings.push(PartWarning::Redundant { dropped: redundant });
         }
+        let crossing = self_crossing(outline);
+        if let Some(edges) = crossing {
+            warnings.push(PartWarning::SelfIntersecting {
+                edges,
+                default_cof: cof.is_none(),
+            });
+        }
+        if imprecise {
+            warnings.push(PartWarning::Imprecise {
+                max_abs,
+                size: diameter,
+                digits,
+            });
+        }
+        let given = cof.is_some();
         let cof = match cof {
             Some(c) => c,
+            // A crossing outline's signed area weighs its loops against each other: use the
+            // hull, which is what the fingers touch.
+            None if crossing.is_some() => area_centroid_of(outline, &hull),
             None => area_centroid(outline).unwrap_or_else(|| area_centroid_of(outline, &hull)),
         };
-        // COF strictly inside.
+        // COF strictly inside. A COF beyond the outline's box is outside (and would overflow
+        // the products below when far out).
+        let outside = || {
+            if given {
+                PartError::CofOutside {
+                    x: cof[0],
+                    y: cof[1],
+                }
+            } else {
+                PartError::DefaultCofOutside {
+                    x: cof[0],
+                    y: cof[1],
+                }
+            }
+        };
+        let (lo, hi) = bbox(outline);
+        if cof[0] < lo[0] || cof[0] > hi[0] || cof[1] < lo[1] || cof[1] > hi[1] {
+            return Err(outside());
+        }
         let n = hull.len();
         for k in 0..n {
             let a = outline[hull[k]];
             let b = outline[hull[(k + 1) % n]];
             match orient(a, b, cof) {
-                Orientation::Clockwise => {
-                    return Err(PartError::CofOutside {
-                        x: cof[0],
-                        y: cof[1],
-                    })
-                }
+                Orientation::Clockwise => return Err(outside()),
                 _ => {
                     let d = cross3(a, b, cof) / dist(a, b);
                     if d <= BOUNDARY_REL_TOL * diameter {
-                        return Err(PartError::CofOnBoundary {
-                            x: cof[0],
-                            y: cof[1],
-                            i: hull[k],
-                            j: hull[(k + 1) % n],
+                        let (x, y, i, j) = (cof[0], cof[1], hull[k], hull[(k + 1) % n]);
+                        return Err(if given {
+                            PartError::CofOnBoundary { x, y, i, j }
+                        } else {
+                            PartError::DefaultCofOnBoundary { x, y, i, j }
                         });
                     }
                 }
@@ -337,6 +476,16 @@ impl Part {
     }
 }
 
+/// A number for messages: as Rust prints it between 1e-3 and 1e9, else in exponent form
+/// (`1e308`, not 309 digits).
+fn show(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e9).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
@@ -345,19 +494,88 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
-fn bbox_diagonal(pts: &[[f64; 2]]) -> f64 {
-    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+/// The corners `(min, max)` of the points' bounding box.
+fn bbox(pts: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
     for p in pts {
-        x0 = x0.min(p[0]);
-        y0 = y0.min(p[1]);
-        x1 = x1.max(p[0]);
-        y1 = y1.max(p[1]);
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
     }
+    (lo, hi)
+}
+
+fn bbox_diagonal(pts: &[[f64; 2]]) -> f64 {
     if pts.is_empty() {
-        0.0
-    } else {
-        (x1 - x0).hypot(y1 - y0)
+        return 0.0;
     }
+    let (lo, hi) = bbox(pts);
+    (hi[0] - lo[0]).hypot(hi[1] - lo[1])
+}
+
+/// Two non-adjacent edges of the closed outline (as given, exact repeats of consecutive points
+/// merged) that cross or touch, each as the input indices of its ends; `None` for a simple
+/// outline. Exact predicates. A sweep over x tests each edge only against the edges whose
+/// x-range overlaps its own: O(n log n + n k) for k edges crossing a vertical line (a few for
+/// ordinary outlines).
+fn self_crossing(pts: &[[f64; 2]]) -> Option<[[usize; 2]; 2]> {
+    let mut q: Vec<usize> = Vec::with_capacity(pts.len());
+    for (i, p) in pts.iter().enumerate() {
+        if q.last().is_none_or(|&j| pts[j] != *p) {
+            q.push(i);
+        }
+    }
+    while q.len() > 1 && pts[q[0]] == pts[q[q.len() - 1]] {
+        q.pop();
+    }
+    let m = q.len();
+    if m < 4 {
+        return None;
+    }
+    let ends = |e: usize| (pts[q[e]], pts[q[(e + 1) % m]]);
+    let x_range = |e: usize| {
+        let (a, b) = ends(e);
+        (a[0].min(b[0]), a[0].max(b[0]))
+    };
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&a, &b| x_range(a).0.total_cmp(&x_range(b).0));
+    let mut active: Vec<usize> = Vec::new();
+    for &e in &order {
+        let x = x_range(e).0;
+        active.retain(|&a| x_range(a).1 >= x);
+        for &a in &active {
+            let adjacent = (a + 1) % m == e || (e + 1) % m == a;
+            let ((p1, p2), (q1, q2)) = (ends(a), ends(e));
+            if !adjacent && segments_meet(p1, p2, q1, q2) {
+                let (a, e) = (a.min(e), a.max(e));
+                return Some([[q[a], q[(a + 1) % m]], [q[e], q[(e + 1) % m]]]);
+            }
+        }
+        active.push(e);
+    }
+    None
+}
+
+/// The closed segments `p1 p2` and `q1 q2` have a point in common (exact).
+fn segments_meet(p1: [f64; 2], p2: [f64; 2], q1: [f64; 2], q2: [f64; 2]) -> bool {
+    let sign = |o: Orientation| match o {
+        Orientation::CounterClockwise => 1,
+        Orientation::Clockwise => -1,
+        Orientation::Collinear => 0,
+    };
+    let (o1, o2) = (sign(orient(p1, p2, q1)), sign(orient(p1, p2, q2)));
+    let (o3, o4) = (sign(orient(q1, q2, p1)), sign(orient(q1, q2, p2)));
+    if o1 * o2 > 0 || o3 * o4 > 0 {
+        return false;
+    }
+    if o1 == 0 && o2 == 0 {
+        // On one line: the projections must overlap, on both axes.
+        let overlap =
+            |k: usize| p1[k].min(p2[k]) <= q1[k].max(q2[k]) && q1[k].min(q2[k]) <= p1[k].max(p2[k]);
+        return overlap(0) && overlap(1);
+    }
+    true
 }
 
 /// Andrew's monotone chain over the given indices, with the exact orientation predicate:
