@@ -69,6 +69,65 @@ pub struct Parsed {
     pub avoid_edges: Vec<usize>,
 }
 
+/// The longest part name: output names add up to 28 characters (`-figure3`,
+/// `-offset-grasp-plane2.json`) and must stay well within the usual 255-byte limit.
+pub const NAME_MAX: usize = 100;
+
+/// The rule for part names, as messages say it.
+const NAME_RULE: &str = "a part name is used in output file names, so it may contain only the letters A-Z and a-z, the digits 0-9, '.', '_' and '-', must start with a letter, a digit or '_', and may have at most 100 characters";
+
+/// Why `name` cannot be a part name, if it cannot: it becomes the start of output file names
+/// (`NAME-push-stability.svg`), so it must be one plain, portable file-name component.
+pub fn name_problem(name: &str) -> Option<String> {
+    let allowed = |c: char| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-');
+    let first_ok = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    if name.trim().is_empty() {
+        return Some("the name is empty".into());
+    }
+    let count = name.chars().count();
+    if count > NAME_MAX {
+        return Some(format!("the name has {count} characters"));
+    }
+    if let Some(c) = name.chars().find(|&c| !allowed(c)) {
+        let what = match c {
+            '/' | '\\' => format!("a path separator {c:?}"),
+            '\0' => "a NUL character".to_string(),
+            c if c.is_control() => format!("the control character {:?}", c),
+            ' ' => "a space".to_string(),
+            c => format!("the character {c:?}"),
+        };
+        return Some(format!("the name {name:?} contains {what}"));
+    }
+    if !name.starts_with(first_ok) {
+        return Some(format!("the name {name:?} starts with {:?}", &name[..1]));
+    }
+    None
+}
+
+/// The default part name: the file name without its extension, made a valid name (every
+/// other character replaced by '_', a leading '.' or '-' by '_', cut to [`NAME_MAX`]).
+fn default_name(stem: &str) -> String {
+    let mut name: String = stem
+        .chars()
+        .take(NAME_MAX)
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    // (Every character is ASCII now, so the first is one byte.)
+    if !name.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_') {
+        name.replace_range(..1, "_");
+    }
+    if name.is_empty() {
+        name.push_str("part");
+    }
+    name
+}
+
 /// What an edge number is, as messages say it.
 const EDGE_NUMBER: &str =
     "an edge number K >= 1 (the paper's e1..en, as the outputs name edges: e1 the longest, counter-clockwise)";
@@ -91,6 +150,8 @@ pub fn parse(
             None => format!("{label}: {problem}"),
         })
     };
+    // A UTF-8 byte-order mark (as some Windows editors write) is not JSON; skip it.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     if text.trim().is_empty() {
         return Err(fail(
             None,
@@ -125,11 +186,11 @@ pub fn parse(
     let present = |k: &str| obj.get(k).filter(|v| !v.is_null());
 
     let name = match present("name") {
-        None => stem.to_string(),
-        Some(Value::String(s)) if !s.trim().is_empty() => s.clone(),
-        Some(Value::String(_)) => {
-            return Err(fail(Some("name"), "the name must not be empty".into()))
-        }
+        None => default_name(stem),
+        Some(Value::String(s)) => match name_problem(s) {
+            None => s.clone(),
+            Some(problem) => return Err(fail(Some("name"), format!("{problem}; {NAME_RULE}"))),
+        },
         Some(v) => {
             return Err(fail(
                 Some("name"),
@@ -308,7 +369,8 @@ pub fn parse(
 
     let (part, warnings) = Part::new(&name, &vertices, cof, mu).map_err(|e| {
         let field = match &e {
-            PartError::NonFiniteVertex { index, .. } => format!("vertices[{index}]"),
+            PartError::NonFiniteVertex { index, .. }
+            | PartError::CoordinateTooLarge { index, .. } => format!("vertices[{index}]"),
             other => other.field().to_string(),
         };
         fail(Some(&field), e.to_string())
