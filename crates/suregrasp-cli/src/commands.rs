@@ -1,7 +1,7 @@
 //! The subcommands.
 
 use crate::examples::{self, EXAMPLES};
-use crate::output::{write_all, Out};
+use crate::output::{write_set, Out, OutFile};
 use crate::QueryArgs;
 use crate::{
     partfile, BadInput, DemoArgs, DiagramArgs, DiagramKindArg, Motion, PartsArgs, PlanArgs,
@@ -44,6 +44,26 @@ pub(crate) fn check_angle(flag: &str, v: f64) -> Result<f64> {
             "{flag}: expected a finite number of degrees, got {v}"
         )))
     }
+}
+
+/// The largest `|phi|` accepted (degrees). Up to here a 64-bit float holds phi to 1.2e-10
+/// degrees or better, below the analysis's `ANGLE_TOL_DEG`, and the reduction modulo 360 is
+/// exact; beyond, the number typed may already not be the number held (at 1e15 floats are
+/// 0.125 degrees apart).
+pub(crate) const MAX_PHI: f64 = 1e6;
+
+/// Validate a `phi` given on the command line and reduce it modulo 360, exactly, before any
+/// arithmetic (`rem_euclid` of floats is exact; a result rounded up to 360 is 0).
+pub(crate) fn check_phi(flag: &str, v: f64) -> Result<f64> {
+    let v = check_angle(flag, v)?;
+    if v.abs() > MAX_PHI {
+        let spacing = 2f64.powi(v.abs().log2().floor() as i32 - 52);
+        return Err(bad(format!(
+            "{flag}: {v:e} degrees is too large to be an exact orientation (64-bit floats near it are {spacing} degrees apart); give phi modulo 360 (|phi| at most {MAX_PHI:e})"
+        )));
+    }
+    let r = v.rem_euclid(360.0);
+    Ok(if r >= 360.0 { 0.0 } else { r })
 }
 
 /// The uncertainty of the paper's Figure 3 (the triangle, `demo`): friction in (0.15, 0.35),
@@ -489,13 +509,14 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     let (svg, json) = documents(&part, &diagram, g.as_ref(), &avoid)?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
-        files.push((p.clone(), svg));
+        files.push(OutFile::named(p, svg));
     }
     if let Some(p) = &a.json {
-        files.push((p.clone(), json));
+        files.push(OutFile::named(p, json));
     }
-    write_all(&files)?;
-    for (p, _) in &files {
+    let paths: Vec<PathBuf> = files.iter().map(|f| f.path.clone()).collect();
+    write_set(files)?;
+    for p in &paths {
         out.line(&format!("wrote {}", p.display()))?;
     }
     Ok(ExitCode::SUCCESS)
@@ -591,7 +612,7 @@ fn summary(part: &Part, diagram: &Diagram, u: &Uncertainty, avoid: &[usize]) -> 
 /// for all of it and `margin_deg` is the extra uncertainty the move still absorbs. With
 /// untouchable edges it is located in the diagram that avoids them.
 pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
-    let phi = check_angle("--phi", a.phi)?;
+    let phi = check_phi("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
     let asked = parse_edges(&a.avoid_edge)?;
     let loaded = load(&a.part, &a.u)?;
@@ -605,8 +626,11 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
         Motion::PushGrasp => ("push-grasp", DiagramKindArg::PushGrasp),
     };
     let diagram = compute_under(kind, &part, &u, &avoid);
+    let mut report = report::query(&part, &diagram, name, phi, delta);
+    // The answer repeats the question as given (the reduction is only for computing).
+    report.phi = a.phi;
     let doc = QueryDoc {
-        report: report::query(&part, &diagram, name, phi, delta),
+        report,
         avoided_edges: avoided_refs(&part, &avoid),
         uncertainty: uncertain(&part, &u).then_some(u),
     };
@@ -619,8 +643,9 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
 pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
-    let mut failed = 0;
-    let mut total = 0;
+    // Every part's files form one set, published together once all are written; the lines
+    // are printed after, in the order of the parts.
+    let mut planned: Vec<Planned> = Vec::new();
     for e in EXAMPLES {
         match build(&examples::label(e), e.name, e.text, None) {
             Ok((part, u, avoid)) => {
@@ -628,15 +653,10 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
                     avoid,
                     ..Files::all(part.name())
                 };
-                let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
-                failed += f;
-                total += t;
+                planned.push(plan_part(&part, &u, &a.out, &files)?);
             }
-            Err(err) => {
-                eprintln!("error: {err:#}");
-                failed += 1;
-                total += 1;
-            }
+            // The built-in parts are valid; a failure here is a bug.
+            Err(err) => return Err(anyhow!("built-in example {}: {err:#}", e.name)),
         }
     }
     // The paper's Figure 3: the triangle under friction and pose uncertainty.
@@ -649,27 +669,45 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     ) {
         Ok((part, _, avoid)) => {
             let u = FIGURE3;
-            out.line(&format!(
-                "{} under the uncertainty of Brost's Figure 3:",
-                part.name()
-            ))?;
             let files = Files {
                 stem: format!("{}-figure3", part.name()),
                 kinds: Some(&[DiagramKind::SqueezeGrasp]),
                 avoid,
                 ..Files::all(part.name())
             };
-            let (f, t) = plan_part(&part, &u, &a.out, &files, out)?;
-            failed += f;
-            total += t;
+            let mut p = plan_part(&part, &u, &a.out, &files)?;
+            p.header = Some(format!(
+                "{} under the uncertainty of Brost's Figure 3:",
+                part.name()
+            ));
+            planned.push(p);
         }
-        Err(err) => {
-            eprintln!("error: {err:#}");
-            failed += 1;
-            total += 1;
+        Err(err) => return Err(anyhow!("built-in example {}: {err:#}", e.name)),
+    }
+    publish(planned, out)
+}
+
+/// Write every planned file as one set, then print each plan: its header, a `wrote FILE`
+/// line per file, its lines.
+fn publish(planned: Vec<Planned>, out: &mut Out) -> Result<ExitCode> {
+    let mut files = Vec::new();
+    let mut texts = Vec::new();
+    for p in planned {
+        let wrote: Vec<String> = p
+            .files
+            .iter()
+            .map(|f| format!("wrote {}", f.path.display()))
+            .collect();
+        files.extend(p.files);
+        texts.push((p.header, wrote, p.lines));
+    }
+    write_set(files)?;
+    for (header, wrote, lines) in texts {
+        for line in header.iter().chain(&wrote).chain(&lines) {
+            out.line(line)?;
         }
     }
-    finish(failed, total)
+    Ok(ExitCode::SUCCESS)
 }
 
 /// `suregrasp plan PART [--out DIR] [--mu X | --mu-min A --mu-max B] [--u-phi D] [--u-ori D]
@@ -695,8 +733,7 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         json: a.json.clone(),
         ..Files::all(part.name())
     };
-    let (failed, total) = plan_part(&part, &u, &a.out, &files, out)?;
-    finish(failed, total)
+    publish(vec![plan_part(&part, &u, &a.out, &files)?], out)
 }
 
 /// An `--avoid-edge` value: a 1-based edge number, `K` or `eK`.
@@ -757,15 +794,16 @@ impl Files {
     }
 }
 
-/// Write the diagrams of `part` under `u` named by `files` into `dir` (and the plan document
-/// if asked) and print the plan. Returns (failed, total) files.
-fn plan_part(
-    part: &Part,
-    u: &Uncertainty,
-    dir: &Path,
-    files: &Files,
-    out: &mut Out,
-) -> Result<(usize, usize)> {
+/// A plan ready to publish: its files and the lines to print after them.
+struct Planned {
+    header: Option<String>,
+    files: Vec<OutFile>,
+    lines: Vec<String>,
+}
+
+/// The diagrams of `part` under `u` named by `files` in `dir` (and the plan document if asked)
+/// and the plan's lines; nothing is written yet.
+fn plan_part(part: &Part, u: &Uncertainty, dir: &Path, files: &Files) -> Result<Planned> {
     let uncertain = uncertain(part, u);
     // Edge indices were checked against this part by the caller; a failure here is a bug.
     let plan_under = |part: &Part, u: &Uncertainty| {
@@ -780,7 +818,8 @@ fn plan_part(
     } else {
         (plan_under(part, u)?, None)
     };
-    let (mut failed, mut total) = (0, 0);
+    let mut written = Vec::new();
+    let mut lines = Vec::new();
     for (i, d) in p.diagrams.iter().enumerate() {
         if files.kinds.is_some_and(|k| !k.contains(&d.kind)) {
             continue;
@@ -798,15 +837,7 @@ fn plan_part(
         let (svg, json) = documents(part, d, g.as_ref(), &p.avoided)?;
         let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
-            total += 1;
-            let path = dir.join(format!("{stem}.{ext}"));
-            match write_all(&[(path.clone(), text)]) {
-                Ok(()) => out.line(&format!("wrote {}", path.display()))?,
-                Err(err) => {
-                    eprintln!("error: {err:#}");
-                    failed += 1;
-                }
-            }
+            written.push(OutFile::derived(dir.join(format!("{stem}.{ext}")), text));
         }
     }
     if let Some(path) = &files.json {
@@ -816,60 +847,55 @@ fn plan_part(
         };
         let mut text = serde_json::to_string_pretty(&doc).context("cannot serialize the plan")?;
         text.push('\n');
-        total += 1;
-        match write_all(&[(path.clone(), text)]) {
-            Ok(()) => out.line(&format!("wrote {}", path.display()))?,
-            Err(err) => {
-                eprintln!("error: {err:#}");
-                failed += 1;
-            }
-        }
+        written.push(OutFile::named(path, text));
     }
     if uncertain {
-        out.line(&format!(
+        lines.push(format!(
             "{}: {} edges, {}",
             part.name(),
             part.len(),
             friction_text(u)
-        ))?;
-        out.line(&format!(
+        ));
+        lines.push(format!(
             "  {}; every move below is guaranteed for all of it",
             assumed_text(u)
-        ))?;
+        ));
     } else {
-        out.line(&format!(
+        lines.push(format!(
             "{}: {} edges, mu {} (friction angle {:.3} deg)",
             part.name(),
             part.len(),
             part.mu(),
             part.alpha()
-        ))?;
+        ));
     }
     if !p.avoided.is_empty() {
-        out.line(&format!(
+        lines.push(format!(
             "  untouchable: {}; no move below lies a finger flat on {} while pushing, squeezing or in the final grasp",
             edges_text(part, &p.avoided),
             if p.avoided.len() == 1 { "it" } else { "them" }
-        ))?;
+        ));
     }
     for g in &p.grasp_types {
         if g.candidates.is_empty() {
-            out.line(&format!("  {}: no guaranteed move", g.kind))?;
+            lines.push(format!("  {}: no guaranteed move", g.kind));
             continue;
         }
-        out.line(&format!(
+        lines.push(format!(
             "  {}: {} reachable grasp(s), best first",
             g.kind,
             g.candidates.len()
-        ))?;
+        ));
         for c in &g.candidates {
-            out.line(&candidate_line(part, c, uncertain.then_some(u)))?;
+            lines.push(candidate_line(part, c, uncertain.then_some(u)));
         }
     }
-    for line in ranking_lines(part, &p, uncertain) {
-        out.line(&line)?;
-    }
-    Ok((failed, total))
+    lines.extend(ranking_lines(part, &p, uncertain));
+    Ok(Planned {
+        header: None,
+        files: written,
+        lines,
+    })
 }
 
 /// Edges as `e1 (input 0-1), e3 (input 2-0)`.
@@ -988,7 +1014,7 @@ pub fn parts(a: &PartsArgs, out: &mut Out) -> Result<ExitCode> {
                 path.display()
             ))
         } else {
-            write_all(&[(path.clone(), e.text.to_string())])
+            write_set(vec![OutFile::derived(path.clone(), e.text.to_string())])
         };
         match result {
             Ok(()) => out.line(&format!("wrote {}", path.display()))?,

@@ -97,7 +97,7 @@ pub struct UncertaintyArgs {
     #[arg(
         long,
         value_name = "X",
-        allow_negative_numbers = true,
+        allow_hyphen_values = true,
         conflicts_with_all = ["mu_min", "mu_max"]
     )]
     pub mu: Option<f64>,
@@ -106,7 +106,7 @@ pub struct UncertaintyArgs {
     #[arg(
         long,
         value_name = "A",
-        allow_negative_numbers = true,
+        allow_hyphen_values = true,
         requires = "mu_max"
     )]
     pub mu_min: Option<f64>,
@@ -114,18 +114,18 @@ pub struct UncertaintyArgs {
     #[arg(
         long,
         value_name = "B",
-        allow_negative_numbers = true,
+        allow_hyphen_values = true,
         requires = "mu_min"
     )]
     pub mu_max: Option<f64>,
     /// Gripper (plane) orientation error, +- degrees (replaces the file's uncertainty.phi).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub u_phi: Option<f64>,
     /// Part orientation error, +- degrees (replaces the file's uncertainty.ori).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub u_ori: Option<f64>,
     /// Motion direction error, +- degrees (replaces the file's uncertainty.delta).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub u_delta: Option<f64>,
 }
 
@@ -142,7 +142,7 @@ pub struct DiagramArgs {
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
     /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
     /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
     pub avoid_edge: Vec<String>,
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
@@ -160,11 +160,11 @@ pub struct QueryArgs {
     #[arg(long, value_enum)]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub phi: f64,
     /// Push direction, degrees counter-clockwise from the plane; outside (0, 180) the answer is
     /// "not guaranteed".
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub delta: f64,
     #[command(flatten)]
     pub u: UncertaintyArgs,
@@ -172,7 +172,7 @@ pub struct QueryArgs {
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
     /// `e2`, as the outputs name edges); repeat the flag for several edges. A move that would touch one is not guaranteed. Adds to the part
     /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
     pub avoid_edge: Vec<String>,
 }
 
@@ -189,7 +189,7 @@ pub struct PlanArgs {
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
     /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
     /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_negative_numbers = true)]
+    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
     pub avoid_edge: Vec<String>,
     /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,
     /// "kind": "plan") to FILE.

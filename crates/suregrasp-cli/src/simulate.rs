@@ -3,8 +3,8 @@
 //! the `query` answer for the same motion (`squeeze` is located in the squeeze-grasp diagram,
 //! `offset` in offset-grasp, `offset2` in offset-grasp-plane2, `push-grasp` in push-grasp).
 
-use crate::commands::{bad, check_angle, check_mu, load_part, same_file};
-use crate::output::{write_all, Out};
+use crate::commands::{bad, check_angle, check_mu, check_phi, load_part, same_file};
+use crate::output::{write_file, Out};
 use crate::Motion;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -30,20 +30,20 @@ pub struct SimulateArgs {
     #[arg(long, value_enum)]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub phi: f64,
     /// Motion direction, degrees counter-clockwise from the plane, 0 < delta < 180.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub delta: f64,
     /// Finger-part friction coefficient, replacing the file's "mu".
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Table-part friction coefficient (default 0.3; the analysis says it does not matter).
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
     pub table_mu: Option<f64>,
     /// `offset`, `offset2`: how far the first finger pushes (mm of normal travel after first
     /// contact) before the second closes; default 0.
-    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
+    #[arg(long, value_name = "MM", allow_hyphen_values = true)]
     pub delay: Option<f64>,
     /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
@@ -132,7 +132,7 @@ struct SimReport<'a> {
 
 /// `suregrasp simulate PART --motion M --phi DEG --delta DEG [--mu X] [--table-mu X] [--delay MM] [--svg FILE]`.
 pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
-    let phi = check_angle("--phi", a.phi)?;
+    let phi = check_phi("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
     let mu = check_mu(a.mu)?;
     let table_mu = check_coefficient("--table-mu", a.table_mu)?.unwrap_or(DEFAULT_TABLE_MU);
@@ -185,14 +185,16 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
         .into_iter()
         .find(|d| d.kind == kind)
         .expect("every kind is computed");
-    let prediction = query(&part, &diagram, motion.name(), phi, delta);
+    let mut prediction = query(&part, &diagram, motion.name(), phi, delta);
+    // Both repeat the question as given (phi was reduced modulo 360 only for computing).
+    prediction.phi = a.phi;
     let label = match diagram.locate(delta, phi) {
         Location::Inside(i) => Some(diagram.regions[i].label),
         _ => None,
     };
     let report = SimReport {
         motion: motion.name(),
-        phi,
+        phi: a.phi,
         delta,
         delay_mm: match motion {
             suregrasp_sim::Motion::Offset | suregrasp_sim::Motion::Offset2 => {
@@ -218,7 +220,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     };
     let line = serde_json::to_string(&report).context("cannot serialize the result")?;
     if let Some(p) = &a.svg {
-        write_all(&[(p.clone(), snapshots_svg(&part, &r, motion, phi, delta))])?;
+        write_file(p, snapshots_svg(&part, &r, motion, phi, delta))?;
     }
     out.line(&line)?;
     Ok(ExitCode::SUCCESS)

@@ -5,7 +5,7 @@
 //! as JSON.
 
 use crate::commands::{bad, check_mu, load_part, same_file};
-use crate::output::{write_all, Out};
+use crate::output::{write_file, Out};
 use crate::simulate::check_coefficient;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -35,10 +35,10 @@ pub struct ValidateArgs {
     #[arg(long, value_name = "S", default_value_t = 1)]
     pub seed: u64,
     /// Finger-part friction coefficient, replacing the file's "mu".
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Use this table friction for every move (default: drawn per move, uniform in 0.2-0.8).
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
     pub table_mu: Option<f64>,
     /// Simulation threads (default: the number of cores).
     #[arg(long, value_name = "N")]
@@ -190,7 +190,7 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
         };
         let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the report")?;
         json.push('\n');
-        write_all(&[(p.clone(), json)])?;
+        write_file(p, json)?;
         out.line(&format!("wrote {}", p.display()))?;
     }
     Ok(ExitCode::SUCCESS)

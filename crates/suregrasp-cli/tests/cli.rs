@@ -151,7 +151,7 @@ fn wrong_types() {
     assert_bad(
         "name_empty",
         &format!("{{\"name\": \" \", {TRI}, \"mu\": 0.25}}"),
-        &["field \"name\": the name must not be empty"],
+        &["field \"name\": the name is empty; a part name is used in output file names"],
     );
     assert_bad(
         "array",
@@ -705,24 +705,27 @@ fn demo_works_from_any_directory_with_the_default_out() {
 }
 
 #[test]
-fn demo_reports_a_failed_item_and_goes_on() {
+fn demo_writes_nothing_when_one_file_cannot_be_written() {
     let dir = tempfile::tempdir().unwrap();
-    // A directory where one output file should go makes that one write fail.
+    // A directory where one output file should go: the whole set is refused before anything
+    // is written (the 62 files are published together or not at all).
     fs::create_dir(dir.path().join("square-push-stability.svg")).unwrap();
     let r = run(&["demo", "--out", s(dir.path())]);
     assert_eq!(r.code, 1, "{}", r.stderr);
+    assert_eq!(r.stderr.lines().count(), 1, "{}", r.stderr);
     assert!(
-        r.stderr.contains("square-push-stability.svg"),
+        r.stderr
+            .contains("square-push-stability.svg: it is a directory"),
         "{}",
         r.stderr
     );
-    assert!(
-        r.stderr.contains("1 of 62 files could not be written"),
-        "{}",
-        r.stderr
+    assert_eq!(wrote_lines(&r.stdout), 0, "{}", r.stdout);
+    assert_eq!(
+        listing(dir.path()),
+        ["square-push-stability.svg"],
+        "nothing written, no staging folder left"
     );
-    assert_eq!(wrote_lines(&r.stdout), 61, "{}", r.stdout);
-    assert_eq!(listing(dir.path()).len(), 62, "no temporary files left");
+    assert!(dir.path().join("square-push-stability.svg").is_dir());
 }
 
 #[test]
