@@ -54,6 +54,9 @@
 //! [`Diagram::boundaries`], written as exact vector paths (coordinates rounded to 1/100 px).
 //! Nothing is rasterised or sampled.
 //!
+//! Parts with more than 2000 vertices are drawn simplified, within 0.05 px, and say so in a note
+//! under the title (see the `simplify` module); the analysis and the JSON are never simplified.
+//!
 //! Parts with more than 24 edges get no per-feature labels (they would overlap); only `e1` and
 //! `V1` are named in the part drawing, so the numbering can still be read.
 //!
@@ -81,6 +84,7 @@
 
 mod layout;
 mod shrunk;
+mod simplify;
 mod squeezing;
 mod style;
 
@@ -282,7 +286,7 @@ fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>, options: &
     plot = plot
         .add(regions(part, diagram, &palette))
         .add(edge_lines(part, squeezing))
-        .add(boundaries(&drawn))
+        .add(boundaries(&drawn, n > simplify::HUGE))
         .add(region_labels(part, diagram, &drawn, &palette, squeezing));
     if let Some(over) = overlay.and_then(|o| o.over.as_ref()) {
         plot = plot.add(over.clone());
@@ -376,10 +380,17 @@ fn compose(part: &Part, diagram: &Diagram, overlay: Option<&Overlay>, options: &
             text(X0 - 90.0, 28.0, &title, TITLE_SIZE, "start")
                 .set("font-weight", "bold")
                 .set("class", "title"),
+        );
+    let doc = if n > simplify::HUGE {
+        doc.add(
+            text(X0 - 90.0, 44.0, &simplify::note(n), SMALL_SIZE, "start")
+                .set("class", "simplified-note")
+                .set("fill", "#555555"),
         )
-        .add(plot)
-        .add(side);
-    doc.to_string()
+    } else {
+        doc
+    };
+    doc.add(plot).add(side).to_string()
 }
 
 fn definitions() -> Definitions {
@@ -484,6 +495,19 @@ fn polygon_d(d: &mut String, pts: &[[f64; 2]]) {
     d.push('Z');
 }
 
+/// An open polyline.
+fn polyline_d(d: &mut String, pts: &[[f64; 2]]) {
+    for (i, p) in pts.iter().enumerate() {
+        let _ = write!(
+            d,
+            "{}{} {}",
+            if i == 0 { "M" } else { "L" },
+            num(p[0]),
+            num(p[1])
+        );
+    }
+}
+
 fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
     let _ = write!(
         d,
@@ -497,12 +521,18 @@ fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
 
 fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
     let colours = &palette.edges;
+    let huge = part.len() > simplify::HUGE;
+    let mut merged: Vec<(String, String, String, usize)> = Vec::new();
     let mut g = Group::new().set("class", "regions");
     for r in &diagram.regions {
         let mut d = String::new();
         for poly in r.region.polygons() {
             let pts: Vec<[f64; 2]> = poly.iter().map(|&p| screen(p)).collect();
-            polygon_d(&mut d, &pts);
+            if huge {
+                polygon_d(&mut d, &simplify::polygon(&pts, simplify::TOL_PX));
+            } else {
+                polygon_d(&mut d, &pts);
+            }
         }
         if d.is_empty() {
             continue;
@@ -558,6 +588,21 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
                 ),
             ),
         };
+        if huge {
+            // One path per fill, without tooltips (no pointer finds a sub-pixel region); the
+            // regions do not overlap, so their union draws the same.
+            match merged
+                .iter_mut()
+                .find(|(f, s, _, _)| *f == fill && *s == seam_stroke)
+            {
+                Some(m) => {
+                    m.2.push_str(&d);
+                    m.3 += 1;
+                }
+                None => merged.push((fill, seam_stroke, d, 1)),
+            }
+            continue;
+        }
         g = g.add(
             Path::new()
                 .set("class", "region")
@@ -568,6 +613,17 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
                 .set("stroke", seam_stroke)
                 .set("stroke-width", 0.6)
                 .add(Title::new(tip)),
+        );
+    }
+    for (fill, stroke, d, count) in merged {
+        g = g.add(
+            Path::new()
+                .set("class", "region")
+                .set("data-regions", count)
+                .set("d", d)
+                .set("fill", fill)
+                .set("stroke", stroke)
+                .set("stroke-width", 0.6),
         );
     }
     g
@@ -584,8 +640,15 @@ fn edge_lines(part: &Part, squeezing: bool) -> Group {
         (0.9 * MAX_LABELLED_FEATURES as f64 / n as f64).max(0.08)
     };
     let mut d = String::new();
+    // (A huge part's lines closer than the drawing tolerance to the last one drawn are left
+    // out; xi decreases with k.)
+    let mut last = f64::NAN;
     for k in 0..n {
         let xi = part.xi(k);
+        if n > simplify::HUGE && (y_of(xi) - last).abs() < simplify::TOL_PX {
+            continue;
+        }
+        last = y_of(xi);
         segment_d(&mut d, [x_of(0.0), y_of(xi)], [x_of(180.0), y_of(xi)]);
         if k == 0 {
             segment_d(&mut d, [x_of(0.0), y_of(360.0)], [x_of(180.0), y_of(360.0)]);
@@ -606,8 +669,9 @@ fn edge_lines(part: &Part, squeezing: bool) -> Group {
 }
 
 /// Boundaries in diagram order, one path each; a segment lying on the seam (phi = 0 or 360) is
-/// drawn on both copies of the seam, in the same path.
-fn boundaries(bs: &[Boundary]) -> Group {
+/// drawn on both copies of the seam, in the same path. `huge`: one path per kind, its segments
+/// joined and simplified (see `simplify`).
+fn boundaries(bs: &[Boundary], huge: bool) -> Group {
     let mut g = Group::new().set("class", "boundaries");
     // Partial, then divergent, then convergent on top (the double lines read best unbroken);
     // outlines and avoidance edges under the seek lines, which lie on region edges.
@@ -619,7 +683,7 @@ fn boundaries(bs: &[Boundary]) -> Group {
         BoundaryKind::Convergent,
         BoundaryKind::Seek,
     ] {
-        for b in bs.iter().filter(|b| b.kind == kind) {
+        let copies_of = |b: &Boundary| {
             let mut copies = vec![(b.from, b.to)];
             let on = |v: f64| (b.from[1] - v).abs() <= SEAM_TOL && (b.to[1] - v).abs() <= SEAM_TOL;
             if on(0.0) {
@@ -627,20 +691,57 @@ fn boundaries(bs: &[Boundary]) -> Group {
             } else if on(360.0) {
                 copies.push(([b.from[0], 0.0], [b.to[0], 0.0]));
             }
+            copies
+                .into_iter()
+                .map(|(f, t)| (screen(f), screen(t)))
+                .collect::<Vec<_>>()
+        };
+        let draw = |d: &mut String, a: [f64; 2], c: [f64; 2]| {
+            if kind == BoundaryKind::Convergent {
+                // Two parallel lines, 2.6 px apart centre to centre.
+                let (dx, dy) = (c[0] - a[0], c[1] - a[1]);
+                let len = dx.hypot(dy).max(1e-12);
+                let (ox, oy) = (-dy / len * 1.3, dx / len * 1.3);
+                segment_d(d, [a[0] + ox, a[1] + oy], [c[0] + ox, c[1] + oy]);
+                segment_d(d, [a[0] - ox, a[1] - oy], [c[0] - ox, c[1] - oy]);
+            } else {
+                segment_d(d, a, c);
+            }
+        };
+        let paths: Vec<String> = if huge {
+            let segs: Vec<([f64; 2], [f64; 2])> = bs
+                .iter()
+                .filter(|b| b.kind == kind)
+                .flat_map(copies_of)
+                .collect();
             let mut d = String::new();
-            for (f, t) in copies {
-                let (a, c) = (screen(f), screen(t));
+            for chain in simplify::chains(&segs, simplify::TOL_PX) {
                 if kind == BoundaryKind::Convergent {
-                    // Two parallel lines, 2.6 px apart centre to centre.
-                    let (dx, dy) = (c[0] - a[0], c[1] - a[1]);
-                    let len = dx.hypot(dy).max(1e-12);
-                    let (ox, oy) = (-dy / len * 1.3, dx / len * 1.3);
-                    segment_d(&mut d, [a[0] + ox, a[1] + oy], [c[0] + ox, c[1] + oy]);
-                    segment_d(&mut d, [a[0] - ox, a[1] - oy], [c[0] - ox, c[1] - oy]);
+                    for w in chain.windows(2) {
+                        draw(&mut d, w[0], w[1]);
+                    }
                 } else {
-                    segment_d(&mut d, a, c);
+                    polyline_d(&mut d, &chain);
                 }
             }
+            if d.is_empty() {
+                Vec::new()
+            } else {
+                vec![d]
+            }
+        } else {
+            bs.iter()
+                .filter(|b| b.kind == kind)
+                .map(|b| {
+                    let mut d = String::new();
+                    for (a, c) in copies_of(b) {
+                        draw(&mut d, a, c);
+                    }
+                    d
+                })
+                .collect()
+        };
+        for d in paths {
             let path = Path::new()
                 .set("d", d)
                 .set("fill", "none")
@@ -993,21 +1094,38 @@ fn part_panel(
     let map = |p: [f64; 2]| [cx + (p[0] - mx) * s, cy - (p[1] - my) * s];
     let vs: Vec<[f64; 2]> = part.vertices().iter().map(|&p| map(p)).collect();
 
+    let huge = n > simplify::HUGE;
     let mut outline = String::new();
-    polygon_d(&mut outline, &vs);
+    if huge {
+        polygon_d(&mut outline, &simplify::polygon(&vs, simplify::TOL_PX));
+    } else {
+        polygon_d(&mut outline, &vs);
+    }
     g = g.add(
         Path::new()
-            .set("d", outline)
+            .set("d", outline.clone())
             .set("fill", "#eeeeee")
             .set("stroke", "none"),
     );
+    if huge {
+        // One outline instead of one coloured line per (sub-pixel) edge.
+        g = g.add(
+            Path::new()
+                .set("class", "part-outline")
+                .set("d", outline)
+                .set("fill", "none")
+                .set("stroke", "#222222")
+                .set("stroke-width", 1.6)
+                .set("stroke-linejoin", "round"),
+        );
+    }
     // Outward normal of edge k on screen: the part is counter-clockwise in y-up coordinates, so
     // clockwise on screen (y down), where the outward side of direction (dx, dy) is (-dy, dx).
     let normal = |k: usize| {
         let (a, b) = (vs[k], vs[(k + 1) % n]);
         unit([a[1] - b[1], b[0] - a[0]])
     };
-    for k in 0..n {
+    for k in (0..n).filter(|_| !huge) {
         let (a, b) = (vs[k], vs[(k + 1) % n]);
         let (stroke, width) = if stable.contains(&k) {
             (colours[k].stroke.as_str(), 3.2)

@@ -101,7 +101,10 @@ pub fn guaranteed_svg_with(
         .set("class", "nominal")
         .set("opacity", num(NOMINAL_OPACITY))
         .add(regions(part, nominal, &palette))
-        .add(boundaries(&drawn_boundaries(nominal, &palette)));
+        .add(boundaries(
+            &drawn_boundaries(nominal, &palette),
+            part.len() > crate::simplify::HUGE,
+        ));
     let over = chosen.map(|(c, half)| chosen_marker(c, half));
     let caption = caption.to_string();
     let has_chosen = chosen;

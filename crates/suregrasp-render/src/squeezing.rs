@@ -397,7 +397,14 @@ fn sketch(part: &Part, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
             );
     }
     let mut outline = String::new();
-    polygon_d(&mut outline, &pts);
+    if pts.len() > crate::simplify::HUGE {
+        polygon_d(
+            &mut outline,
+            &crate::simplify::polygon(&pts, crate::simplify::TOL_PX),
+        );
+    } else {
+        polygon_d(&mut outline, &pts);
+    }
     g = g.add(
         Path::new()
             .set("class", "sketch-part")
