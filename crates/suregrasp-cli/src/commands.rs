@@ -1,7 +1,7 @@
 //! The subcommands.
 
 use crate::examples::{self, EXAMPLES};
-use crate::output::{write_set, Out, OutFile};
+use crate::output::{resolve, write_set, Dest, Out, OutFile};
 use crate::QueryArgs;
 use crate::{
     partfile, BadInput, DemoArgs, DiagramArgs, DiagramKindArg, Motion, PartsArgs, PlanArgs,
@@ -486,6 +486,10 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     let loaded = load(&a.part, &a.u)?;
     let avoid = avoid_edges(&a.part, &loaded, &asked, &a.avoid_edge)?;
     let Loaded { part, u, .. } = loaded;
+    // Refused destinations fail before the computation; write_set checks again.
+    for p in [&a.svg, &a.json].into_iter().flatten() {
+        resolve(p, Dest::Named)?;
+    }
     let diagram = compute_under(a.kind, &part, &u, &avoid);
     if a.svg.is_none() && a.json.is_none() {
         for line in summary(&part, &diagram, &u, &avoid) {
@@ -726,6 +730,15 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     let loaded = load(&a.part, &a.u)?;
     let avoid = avoid_edges(&a.part, &loaded, &asked, &a.avoid_edge)?;
     let Loaded { part, u, .. } = loaded;
+    // A destination that will be refused fails now, not after the computation (and before
+    // --out is created); write_set checks again.
+    // (A --json inside a --out not yet made is checked when written.)
+    if let Some(j) = a.json.as_ref().filter(|j| {
+        j.parent()
+            .is_none_or(|d| d.as_os_str().is_empty() || d.exists())
+    }) {
+        resolve(j, Dest::Named)?;
+    }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
     let files = Files {

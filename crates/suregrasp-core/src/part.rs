@@ -75,9 +75,9 @@ pub enum PartError {
     /// The outline spans less than [`MIN_SIZE`].
     #[error("the outline is too small to compute with: it spans {}, below 1e-100 (squares and cubes of its lengths would underflow a 64-bit float); scale it up, any unit will do", show(*size))]
     TooSmall { size: f64 },
-    /// Too few distinct points or zero area, because the coordinates are too large for the
-    /// outline's size to be told apart (see [`PartWarning::Imprecise`]).
-    #[error("at coordinates up to {} a 64-bit float keeps only about {digits:.1} significant digits of an outline {} across, too few to tell its points apart ({found}); subtract a reference point (e.g. the first vertex) from every vertex", show(*max_abs), show(*size))]
+    /// Too few distinct points, zero area or a default COF on the boundary, because the
+    /// coordinates are too large for the outline's size (see [`PartWarning::Imprecise`]).
+    #[error("at coordinates up to {} a 64-bit float keeps only about {digits:.1} significant digits of an outline {} across, too few to compute with ({found}); subtract a reference point (e.g. the first vertex) from every vertex", show(*max_abs), show(*size))]
     ShapeLost {
         max_abs: f64,
         size: f64,
@@ -235,7 +235,8 @@ impl Part {
             f64::INFINITY
         };
         let imprecise = digits < MIN_DIGITS;
-        // Too few points or no area at such a precision is the coordinates' magnitude at fault.
+        // Too few points, no area or a centroid on an edge at such a precision is the
+        // coordinates' magnitude at fault.
         let lost = |e: PartError| {
             if imprecise {
                 PartError::ShapeLost {
@@ -338,10 +339,10 @@ impl Part {
                     y: cof[1],
                 }
             } else {
-                PartError::DefaultCofOutside {
+                lost(PartError::DefaultCofOutside {
                     x: cof[0],
                     y: cof[1],
-                }
+                })
             }
         };
         let (lo, hi) = bbox(outline);
@@ -361,7 +362,7 @@ impl Part {
                         return Err(if given {
                             PartError::CofOnBoundary { x, y, i, j }
                         } else {
-                            PartError::DefaultCofOnBoundary { x, y, i, j }
+                            lost(PartError::DefaultCofOnBoundary { x, y, i, j })
                         });
                     }
                 }
