@@ -447,9 +447,19 @@ fn documents(
         avoided_edges: &avoided_refs(part, avoid),
         uncertainty: g.map(|g| *g.u),
     };
-    let mut json = serde_json::to_string_pretty(&doc).context("cannot serialize the diagram")?;
+    let mut json = to_json(part, &doc).context("cannot serialize the diagram")?;
     json.push('\n');
     Ok((svg, json))
+}
+
+/// Pretty JSON; compact (the same numbers, half the bytes) for parts drawn simplified, whose
+/// diagram files run to megabytes per diagram.
+fn to_json<T: Serialize>(part: &Part, doc: &T) -> serde_json::Result<String> {
+    if part.len() > suregrasp_render::SIMPLIFY_ABOVE {
+        serde_json::to_string(doc)
+    } else {
+        serde_json::to_string_pretty(doc)
+    }
 }
 
 /// Both paths name one existing file.
@@ -858,7 +868,7 @@ fn plan_part(part: &Part, u: &Uncertainty, dir: &Path, files: &Files) -> Result<
             report: report::PlanReport::new(part, &p, uncertain.then_some(u)),
             uncertainty: uncertain.then_some(*u),
         };
-        let mut text = serde_json::to_string_pretty(&doc).context("cannot serialize the plan")?;
+        let mut text = to_json(part, &doc).context("cannot serialize the plan")?;
         text.push('\n');
         written.push(OutFile::named(path, text));
     }

@@ -41,6 +41,10 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
+/// Sets of outputs at least this large (bytes) are announced on stderr before they are put in
+/// place.
+pub const LARGE: usize = 100_000_000;
+
 /// How a destination was named, which decides what a symbolic link there means.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dest {
@@ -212,6 +216,15 @@ pub fn write_set(files: Vec<OutFile>) -> Result<()> {
         staged.push(path);
     }
     sync_data(&stages, &staged).context("cannot write the output files: sync failed")?;
+    let bytes: usize = files.iter().map(|f| f.contents.len()).sum();
+    if bytes >= LARGE {
+        // Not silently: huge parts make huge exact diagrams (USAGE.md, "Limits").
+        eprintln!(
+            "warning: writing {:.0} MB in {} file(s): the diagram JSON keeps every exact region of the part (see \"Limits\" in USAGE.md)",
+            bytes as f64 / 1e6,
+            files.len()
+        );
+    }
     // Publish. Re-check each destination just before (it may have changed meanwhile).
     for (i, ((f, target), from)) in files.iter().zip(&targets).zip(&staged).enumerate() {
         let published = || {

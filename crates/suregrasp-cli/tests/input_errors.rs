@@ -179,8 +179,9 @@ fn a_default_cof_on_the_boundary_is_blamed_on_the_outline() {
 #[test]
 fn a_self_crossing_outline_warns_and_uses_its_hull() {
     let dir = tempfile::tempdir().unwrap();
-    // A bow tie (a quadrilateral typed in the wrong order) with uneven loops: the centroid of
-    // its signed area, what the default was, is (1.67, 0.67); the hull's is (1.4, 1.2).
+    // A bow tie (a quadrilateral typed in the wrong order) with uneven loops. Its hull is
+    // used; the default COF stays what it was, the centroid of the signed area (1.67, 0.67),
+    // and the warning says so.
     let (v, stderr) = accepted(
         dir.path(),
         "bowtie",
@@ -190,14 +191,31 @@ fn a_self_crossing_outline_warns_and_uses_its_hull() {
     assert_eq!(
         stderr.trim_end(),
         format!(
-            "warning: {}: the outline crosses itself (input edges 1-2 and 3-0 meet): using its convex hull (fingers of infinite extent only touch the hull), and the hull's area centroid as the default COF",
+            "warning: {}: the outline crosses itself (input edges 1-2 and 3-0 meet): using its convex hull (fingers of infinite extent only touch the hull); the default COF, the centroid of the outline's signed area, is (1.6666666666666667, 0.6666666666666666), which weighs its loops against each other: give \"cof\" if the part's weight lies elsewhere",
             file.display()
         )
     );
+    assert_eq!(
+        v["part"]["vertices"].as_array().unwrap().len(),
+        4,
+        "the hull"
+    );
     let cof = v["part"]["cof"].as_array().unwrap();
-    // The hull is the trapezoid (0,0) (4,0) (1,3) (0,3): area 7.5, centroid (1.4, 1.2).
-    assert!((cof[0].as_f64().unwrap() - 1.4).abs() < 1e-12, "{cof:?}");
-    assert!((cof[1].as_f64().unwrap() - 1.2).abs() < 1e-12, "{cof:?}");
+    assert!(
+        (cof[0].as_f64().unwrap() - 5.0 / 3.0).abs() < 1e-12,
+        "{cof:?}"
+    );
+    assert!(
+        (cof[1].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-12,
+        "{cof:?}"
+    );
+    // When that centroid falls outside the hull, the error blames the crossing outline.
+    assert_bad(
+        "bowtie_out",
+        r#"{"vertices": [[0, 0], [4, 0], [0, 2], [3, 2]], "mu": 0.25}"#,
+        "vertices",
+        &["no \"cof\" was given, and the default, the area centroid (2.3333333333333335, -1.3333333333333333), falls outside the convex hull: the outline crosses itself (input edges 1-2 and 3-0 meet)"],
+    );
     // A simple non-convex outline (an L) does not cross itself: only the hull warning.
     let (_, stderr) = accepted(
         dir.path(),

@@ -86,11 +86,18 @@ pub enum PartError {
     },
     /// No COF was given and the default (the area centroid) is on the hull's boundary: the
     /// outline's fault, not the COF's.
-    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), lies on the boundary of the convex hull (edge between input vertices {i} and {j}): the outline is too thin for a centre strictly inside; check the vertices or give a \"cof\"", show(*x), show(*y))]
-    DefaultCofOnBoundary { x: f64, y: f64, i: usize, j: usize },
-    /// No COF was given and the default fell outside the hull (rounding, on a sliver).
-    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), falls outside the convex hull (rounding on a very thin outline); check the vertices or give a \"cof\"", show(*x), show(*y))]
-    DefaultCofOutside { x: f64, y: f64 },
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), lies on the boundary of the convex hull (edge between input vertices {i} and {j}): {why}; check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOnBoundary {
+        x: f64,
+        y: f64,
+        i: usize,
+        j: usize,
+        why: String,
+    },
+    /// No COF was given and the default fell outside the hull: `why` (the outline crosses
+    /// itself, or rounding on a sliver).
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), falls outside the convex hull: {why}; check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOutside { x: f64, y: f64, why: String },
 }
 
 impl PartError {
@@ -121,12 +128,13 @@ pub enum PartWarning {
     NotConvex { dropped: Vec<usize> },
     /// Input vertices that repeat an earlier point or lie on a straight edge; dropped.
     Redundant { dropped: Vec<usize> },
-    /// The outline crosses or touches itself (these two input edges, each by its start
-    /// vertex): its convex hull is used, and when no COF was given the hull's area centroid is
-    /// the default (the outline's own signed area means nothing then).
+    /// The outline crosses or touches itself (these two input edges, by the input indices of
+    /// their ends): its convex hull is used. When no COF was given, `default_cof` is the
+    /// default all the same, the centroid of the outline's signed area, which weighs its loops
+    /// against each other (kept, so that every outline accepted before is read the same).
     SelfIntersecting {
         edges: [[usize; 2]; 2],
-        default_cof: bool,
+        default_cof: Option<[f64; 2]>,
     },
     /// The coordinates are so large for the outline's size that fewer than [`MIN_DIGITS`]
     /// significant digits describe its shape.
@@ -148,19 +156,22 @@ impl std::fmt::Display for PartWarning {
                 f,
                 "input vertices {dropped:?} repeat a point or lie on a straight edge and were dropped"
             ),
-            PartWarning::SelfIntersecting { edges: [a, b], default_cof } => write!(
-                f,
-                "the outline crosses itself (input edges {}-{} and {}-{} meet): using its convex hull (fingers of infinite extent only touch the hull){}",
-                a[0],
-                a[1],
-                b[0],
-                b[1],
-                if *default_cof {
-                    ", and the hull's area centroid as the default COF"
-                } else {
-                    ""
+            PartWarning::SelfIntersecting { edges: [a, b], default_cof } => {
+                write!(
+                    f,
+                    "the outline crosses itself (input edges {}-{} and {}-{} meet): using its convex hull (fingers of infinite extent only touch the hull)",
+                    a[0], a[1], b[0], b[1]
+                )?;
+                match default_cof {
+                    Some(c) => write!(
+                        f,
+                        "; the default COF, the centroid of the outline's signed area, is ({}, {}), which weighs its loops against each other: give \"cof\" if the part's weight lies elsewhere",
+                        show(c[0]),
+                        show(c[1])
+                    ),
+                    None => Ok(()),
                 }
-            ),
+            }
             PartWarning::Imprecise { max_abs, size, digits } => write!(
                 f,
                 "the coordinates reach {} for an outline {} across: a 64-bit float keeps only about {digits:.1} significant digits of its shape (fewer than 6), so results may be off; subtract a reference point (e.g. the first vertex) from every vertex",
@@ -308,13 +319,6 @@ impl Part {
         if !redundant.is_empty() {
             warnings.push(PartWarning::Redundant { dropped: redundant });
         }
-        let crossing = self_crossing(outline);
-        if let Some(edges) = crossing {
-            warnings.push(PartWarning::SelfIntersecting {
-                edges,
-                default_cof: cof.is_none(),
-            });
-        }
         if imprecise {
             warnings.push(PartWarning::Imprecise {
                 max_abs,
@@ -325,11 +329,23 @@ impl Part {
         let given = cof.is_some();
         let cof = match cof {
             Some(c) => c,
-            // A crossing outline's signed area weighs its loops against each other: use the
-            // hull, which is what the fingers touch.
-            None if crossing.is_some() => area_centroid_of(outline, &hull),
             None => area_centroid(outline).unwrap_or_else(|| area_centroid_of(outline, &hull)),
         };
+        // A crossing outline is warned about before any error below, so that a default COF
+        // falling outside can say why.
+        let mut crossed = None;
+        if let Some(edges) = self_crossing(outline) {
+            let w = PartWarning::SelfIntersecting {
+                edges,
+                default_cof: (!given).then_some(cof),
+            };
+            let [a, b] = edges;
+            crossed = Some(format!(
+                "the outline crosses itself (input edges {}-{} and {}-{} meet), and the centroid of its signed area weighs its loops against each other",
+                a[0], a[1], b[0], b[1]
+            ));
+            warnings.push(w);
+        }
         // COF strictly inside. A COF beyond the outline's box is outside (and would overflow
         // the products below when far out).
         let outside = || {
@@ -342,6 +358,9 @@ impl Part {
                 lost(PartError::DefaultCofOutside {
                     x: cof[0],
                     y: cof[1],
+                    why: crossed
+                        .clone()
+                        .unwrap_or_else(|| "rounding on a very thin outline".into()),
                 })
             }
         };
@@ -362,7 +381,15 @@ impl Part {
                         return Err(if given {
                             PartError::CofOnBoundary { x, y, i, j }
                         } else {
-                            lost(PartError::DefaultCofOnBoundary { x, y, i, j })
+                            lost(PartError::DefaultCofOnBoundary {
+                                x,
+                                y,
+                                i,
+                                j,
+                                why: crossed.clone().unwrap_or_else(|| {
+                                    "the outline is too thin for a centre strictly inside".into()
+                                }),
+                            })
                         });
                     }
                 }
@@ -719,6 +746,82 @@ mod tests {
             let (p, _) = Part::new("oct", &pts, Some([0.0, 0.0]), 1.0).unwrap();
             assert_eq!(p.input_index(0), 0);
         }
+    }
+
+    #[test]
+    fn self_crossing_outlines_are_found_and_simple_ones_are_not() {
+        let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        assert_eq!(self_crossing(&square), None);
+        let ell = [
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 3.0],
+            [0.0, 3.0],
+        ];
+        assert_eq!(self_crossing(&ell), None);
+        let bow = [[0.0, 0.0], [4.0, 0.0], [0.0, 3.0], [1.0, 3.0]];
+        assert_eq!(self_crossing(&bow), Some([[1, 2], [3, 0]]));
+        // Touching at a repeated point, and running back along an earlier edge.
+        let eight = [
+            [0.0, 0.0],
+            [2.0, 1.0],
+            [4.0, 0.0],
+            [4.0, 2.0],
+            [2.0, 1.0],
+            [0.0, 2.0],
+        ];
+        assert!(self_crossing(&eight).is_some());
+        let fold = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [2.0, 0.0], [1.0, 2.0]];
+        assert!(self_crossing(&fold).is_some());
+        // Consecutive repeats are not crossings.
+        let rep = [
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 0.0],
+            [1.0, 1.0],
+            [0.0, 1.0],
+            [0.0, 0.0],
+        ];
+        assert_eq!(self_crossing(&rep), None);
+        // A convex 10^4-gon is checked quickly (a few edges cross each vertical line).
+        let big: Vec<[f64; 2]> = (0..10_000)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 10_000.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        assert_eq!(self_crossing(&big), None);
+    }
+
+    #[test]
+    fn limits_and_blame() {
+        let e = Part::new("x", &[[0.0, 0.0], [1e101, 0.0], [0.0, 1.0]], None, 0.1).unwrap_err();
+        assert!(
+            matches!(e, PartError::CoordinateTooLarge { index: 1, .. }),
+            "{e}"
+        );
+        let e = Part::new("x", &[[0.0, 0.0], [1e-101, 0.0], [0.0, 1e-101]], None, 0.1).unwrap_err();
+        assert!(matches!(e, PartError::TooSmall { .. }), "{e}");
+        let thin = [[0.0, 0.0], [1.0, 0.0], [0.5, 1e-10]];
+        let e = Part::new("x", &thin, None, 0.1).unwrap_err();
+        assert!(matches!(e, PartError::DefaultCofOnBoundary { .. }), "{e}");
+        assert_eq!(e.field(), "vertices");
+        let (_, w) = Part::new(
+            "x",
+            &[[1e12, 0.0], [1e12 + 1.0, 0.0], [1e12, 1.0]],
+            None,
+            0.1,
+        )
+        .unwrap();
+        assert!(
+            w.iter().any(|w| matches!(w, PartWarning::Imprecise { .. })),
+            "{w:?}"
+        );
+        let (_, w) =
+            Part::new("x", &[[1e3, 0.0], [1e3 + 1.0, 0.0], [1e3, 1.0]], None, 0.1).unwrap();
+        assert!(w.is_empty(), "{w:?}");
     }
 
     #[test]

@@ -89,6 +89,8 @@ mod squeezing;
 mod style;
 
 pub use shrunk::{guaranteed_svg, guaranteed_svg_with, guaranteed_svg_with_caption};
+/// Parts with more vertices than this are drawn simplified (see the crate docs).
+pub use simplify::HUGE as SIMPLIFY_ABOVE;
 
 use std::collections::HashSet;
 use std::fmt::Write as _;

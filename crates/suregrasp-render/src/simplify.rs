@@ -20,7 +20,7 @@
 //! exactly as before.
 
 /// Parts with more vertices than this get simplified drawings.
-pub(crate) const HUGE: usize = 2000;
+pub const HUGE: usize = 2000;
 
 /// The largest distance (px at the SVG's own size) from a vertex left out to the line drawn.
 pub(crate) const TOL_PX: f64 = 0.05;
