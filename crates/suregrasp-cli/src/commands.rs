@@ -1,4 +1,7 @@
 //! The subcommands.
+//!
+//! (Over 600 lines: issue 10's request refactor splits it; until then the commands stay in one
+//! file so that the refactor starts from one place.)
 
 use crate::examples::{self, EXAMPLES};
 use crate::output::{resolve, write_set, Dest, Out, OutFile};
@@ -209,8 +212,19 @@ fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
 /// Read a part file; `mu` replaces the file's friction. Also the file's untouchable edges.
 fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<(Part, Uncertainty, Vec<usize>)> {
     let label = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
+    let bytes =
+        std::fs::read(path).map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        // (A UTF-8 byte-order mark is fine: partfile skips it.)
+        let what = match e.as_bytes() {
+            [0xff, 0xfe, ..] | [0xfe, 0xff, ..] => {
+                "the file is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8"
+                    .to_string()
+            }
+            _ => format!("the file is not UTF-8 text ({})", e.utf8_error()),
+        };
+        bad(format!("{label}: cannot read the part file: {what}"))
+    })?;
     let stem = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

@@ -1,5 +1,8 @@
 //! Reading and validating part files (JSON).
 //!
+//! (Over 600 lines: one validator per field plus the path-recording JSON reader and their
+//! tests; the fields' rules read best in one place.)
+//!
 //! ```json
 //! {"name": "triangle", "vertices": [[0, 0], [10, 0], [3, 2.5]], "cof": [2.6, 1.0], "mu": 0.25}
 //! ```

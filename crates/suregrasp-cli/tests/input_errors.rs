@@ -244,6 +244,22 @@ fn a_utf8_byte_order_mark_is_accepted() {
     let (bom, stderr) = accepted(dir.path(), "bom", &with_bom);
     assert!(stderr.is_empty(), "{stderr}");
     assert_eq!(plain["regions"], bom["regions"]);
+    // UTF-16 is named as such.
+    let file = dir.path().join("utf16.json");
+    let utf16: Vec<u8> = [0xff, 0xfe]
+        .into_iter()
+        .chain(body.encode_utf16().flat_map(|u| u.to_le_bytes()))
+        .collect();
+    fs::write(&file, utf16).unwrap();
+    let r = run(&["diagram", "push-stability", s(&file)]);
+    assert_eq!(r.code, 2);
+    assert_eq!(
+        r.stderr.trim_end(),
+        format!(
+            "error: {}: cannot read the part file: the file is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8",
+            file.display()
+        )
+    );
     // A syntax error after the mark still gives its line and column.
     let file = dir.path().join("bad.json");
     fs::write(&file, b"\xef\xbb\xbf{\"vertices\" [[0, 0]]}").unwrap();

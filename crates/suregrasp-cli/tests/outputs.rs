@@ -284,6 +284,7 @@ fn named_links_are_written_through_and_links_in_out_are_refused() {
     assert_eq!(listing(&out), ["triangle-push-grasp.svg"]);
 }
 
+#[cfg(target_os = "linux")]
 #[test]
 fn an_unwritable_folder_is_a_write_failure_and_nothing_is_written() {
     // /proc refuses new files even to root.
@@ -302,7 +303,6 @@ fn an_unwritable_folder_is_a_write_failure_and_nothing_is_written() {
     );
     assert!(!Path::new("/proc/suregrasp-test.json").exists());
 
-    #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
         let dir = tempfile::tempdir().unwrap();

@@ -1,5 +1,8 @@
 //! SVG rendering of suregrasp diagrams in the style of Brost 1985's figures.
 //!
+//! (Over 600 lines: the figure's parts share many private helpers; issue 10's refactor splits
+//! it.)
+//!
 //! [`diagram_svg`] draws a push-stability diagram the way the paper's Figure 23 does, with the
 //! part beside it:
 //!
