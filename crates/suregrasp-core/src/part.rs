@@ -33,6 +33,20 @@ use crate::numeric::{
 };
 use serde::Serialize;
 
+mod crossing;
+use crossing::self_crossing;
+
+/// The largest coordinate magnitude accepted. Areas and centroids use squares and cubes of
+/// lengths, and the exact predicates split products further: beyond this they overflow a
+/// 64-bit float (1e308) and the outline would be judged on infinities. (A limit on the input,
+/// not a tolerance, so it lives here rather than in `numeric`.)
+pub const MAX_COORD: f64 = 1e100;
+/// The smallest outline accepted (bounding-box diagonal): below it cubes of lengths underflow.
+pub const MIN_SIZE: f64 = 1e-100;
+/// Fewer significant digits than this for the outline's shape (its size against the spacing
+/// of 64-bit floats at its largest coordinate) get a [`PartWarning::Imprecise`].
+pub const MIN_DIGITS: f64 = 6.0;
+
 /// Why a part description was rejected. Each variant names the field at fault
 /// ([`PartError::field`]); the `Display` text is the message shown to users.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -58,6 +72,35 @@ pub enum PartError {
     /// mu is negative or not finite.
     #[error("the friction coefficient must be a finite number >= 0, got {mu}")]
     BadMu { mu: f64 },
+    /// A coordinate beyond [`MAX_COORD`].
+    #[error("vertex {index} ({}, {}) is too large to compute with: coordinates must lie within +-1e100 (squares and cubes of lengths would overflow a 64-bit float); scale the outline down, any unit will do", show(*x), show(*y))]
+    CoordinateTooLarge { index: usize, x: f64, y: f64 },
+    /// The outline spans less than [`MIN_SIZE`].
+    #[error("the outline is too small to compute with: it spans {}, below 1e-100 (squares and cubes of its lengths would underflow a 64-bit float); scale it up, any unit will do", show(*size))]
+    TooSmall { size: f64 },
+    /// Too few distinct points, zero area or a default COF on the boundary, because the
+    /// coordinates are too large for the outline's size (see [`PartWarning::Imprecise`]).
+    #[error("at coordinates up to {} a 64-bit float keeps only about {digits:.1} significant digits of an outline {} across, too few to compute with ({found}); subtract a reference point (e.g. the first vertex) from every vertex", show(*max_abs), show(*size))]
+    ShapeLost {
+        max_abs: f64,
+        size: f64,
+        digits: f64,
+        found: String,
+    },
+    /// No COF was given and the default (the area centroid) is on the hull's boundary: the
+    /// outline's fault, not the COF's.
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), lies on the boundary of the convex hull (edge between input vertices {i} and {j}): {why}; check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOnBoundary {
+        x: f64,
+        y: f64,
+        i: usize,
+        j: usize,
+        why: String,
+    },
+    /// No COF was given and the default fell outside the hull: `why` (the outline crosses
+    /// itself, or rounding on a sliver).
+    #[error("no \"cof\" was given, and the default, the area centroid ({}, {}), falls outside the convex hull: {why}; check the vertices or give a \"cof\"", show(*x), show(*y))]
+    DefaultCofOutside { x: f64, y: f64, why: String },
 }
 
 impl PartError {
@@ -66,7 +109,12 @@ impl PartError {
         match self {
             PartError::NonFiniteVertex { .. }
             | PartError::TooFewPoints { .. }
-            | PartError::ZeroArea => "vertices",
+            | PartError::ZeroArea
+            | PartError::CoordinateTooLarge { .. }
+            | PartError::TooSmall { .. }
+            | PartError::ShapeLost { .. }
+            | PartError::DefaultCofOnBoundary { .. }
+            | PartError::DefaultCofOutside { .. } => "vertices",
             PartError::NonFiniteCof { .. }
             | PartError::CofOutside { .. }
             | PartError::CofOnBoundary { .. } => "cof",
@@ -83,6 +131,21 @@ pub enum PartWarning {
     NotConvex { dropped: Vec<usize> },
     /// Input vertices that repeat an earlier point or lie on a straight edge; dropped.
     Redundant { dropped: Vec<usize> },
+    /// The outline crosses or touches itself (these two input edges, by the input indices of
+    /// their ends): its convex hull is used. When no COF was given, `default_cof` is the
+    /// default all the same, the centroid of the outline's signed area, which weighs its loops
+    /// against each other (kept, so that every outline accepted before is read the same).
+    SelfIntersecting {
+        edges: [[usize; 2]; 2],
+        default_cof: Option<[f64; 2]>,
+    },
+    /// The coordinates are so large for the outline's size that fewer than [`MIN_DIGITS`]
+    /// significant digits describe its shape.
+    Imprecise {
+        max_abs: f64,
+        size: f64,
+        digits: f64,
+    },
 }
 
 impl std::fmt::Display for PartWarning {
@@ -95,6 +158,28 @@ impl std::fmt::Display for PartWarning {
             PartWarning::Redundant { dropped } => write!(
                 f,
                 "input vertices {dropped:?} repeat a point or lie on a straight edge and were dropped"
+            ),
+            PartWarning::SelfIntersecting { edges: [a, b], default_cof } => {
+                write!(
+                    f,
+                    "the outline crosses itself (input edges {}-{} and {}-{} meet): using its convex hull (fingers of infinite extent only touch the hull)",
+                    a[0], a[1], b[0], b[1]
+                )?;
+                match default_cof {
+                    Some(c) => write!(
+                        f,
+                        "; the default COF, the centroid of the outline's signed area, is ({}, {}), which weighs its loops against each other: give \"cof\" if the part's weight lies elsewhere",
+                        show(c[0]),
+                        show(c[1])
+                    ),
+                    None => Ok(()),
+                }
+            }
+            PartWarning::Imprecise { max_abs, size, digits } => write!(
+                f,
+                "the coordinates reach {} for an outline {} across: a 64-bit float keeps only about {digits:.1} significant digits of its shape (fewer than 6), so results may be off; subtract a reference point (e.g. the first vertex) from every vertex",
+                show(*max_abs),
+                show(*size)
             ),
         }
     }
@@ -131,6 +216,15 @@ impl Part {
                 });
             }
         }
+        for (index, p) in outline.iter().enumerate() {
+            if p[0].abs() > MAX_COORD || p[1].abs() > MAX_COORD {
+                return Err(PartError::CoordinateTooLarge {
+                    index,
+                    x: p[0],
+                    y: p[1],
+                });
+            }
+        }
         if !(mu.is_finite() && mu >= 0.0) {
             return Err(PartError::BadMu { mu });
         }
@@ -140,6 +234,35 @@ impl Part {
             }
         }
         let diameter = bbox_diagonal(outline);
+        if diameter > 0.0 && diameter < MIN_SIZE {
+            return Err(PartError::TooSmall { size: diameter });
+        }
+        // How many significant digits the outline's shape keeps: its size against the spacing
+        // of floats at its largest coordinate (at most max_abs * EPSILON).
+        let max_abs = outline
+            .iter()
+            .flat_map(|p| [p[0].abs(), p[1].abs()])
+            .fold(0.0, f64::max);
+        let digits = if diameter > 0.0 {
+            (diameter / (max_abs * f64::EPSILON)).log10()
+        } else {
+            f64::INFINITY
+        };
+        let imprecise = digits < MIN_DIGITS;
+        // Too few points, no area or a centroid on an edge at such a precision is the
+        // coordinates' magnitude at fault.
+        let lost = |e: PartError| {
+            if imprecise {
+                PartError::ShapeLost {
+                    max_abs,
+                    size: diameter,
+                    digits: digits.max(0.0),
+                    found: e.to_string(),
+                }
+            } else {
+                e
+            }
+        };
         // Repeated points: keep the first occurrence. A grid of cell size tol*diameter finds
         // near neighbours in linear time (only the 3x3 neighbouring cells can hold one).
         let cell = (DUPLICATE_REL_TOL * diameter).max(f64::MIN_POSITIVE);
@@ -166,18 +289,18 @@ impl Part {
             }
         }
         if distinct.len() < 3 {
-            return Err(PartError::TooFewPoints {
+            return Err(lost(PartError::TooFewPoints {
                 distinct: distinct.len(),
-            });
+            }));
         }
         let hull = convex_hull(outline, &distinct);
         if hull.len() < 3 {
-            return Err(PartError::ZeroArea);
+            return Err(lost(PartError::ZeroArea));
         }
         // Drop nearly-collinear hull vertices (the exact hull already dropped exact ones).
         let hull = drop_collinear(outline, hull);
         if hull.len() < 3 {
-            return Err(PartError::ZeroArea);
+            return Err(lost(PartError::ZeroArea));
         }
         let on_hull: std::collections::HashSet<usize> = hull.iter().copied().collect();
         let mut inside = Vec::new();
@@ -199,30 +322,77 @@ impl Part {
         if !redundant.is_empty() {
             warnings.push(PartWarning::Redundant { dropped: redundant });
         }
+        if imprecise {
+            warnings.push(PartWarning::Imprecise {
+                max_abs,
+                size: diameter,
+                digits,
+            });
+        }
+        let given = cof.is_some();
         let cof = match cof {
             Some(c) => c,
             None => area_centroid(outline).unwrap_or_else(|| area_centroid_of(outline, &hull)),
         };
-        // COF strictly inside.
+        // A crossing outline is warned about before any error below, so that a default COF
+        // falling outside can say why.
+        let mut crossed = None;
+        if let Some(edges) = self_crossing(outline) {
+            let w = PartWarning::SelfIntersecting {
+                edges,
+                default_cof: (!given).then_some(cof),
+            };
+            let [a, b] = edges;
+            crossed = Some(format!(
+                "the outline crosses itself (input edges {}-{} and {}-{} meet), and the centroid of its signed area weighs its loops against each other",
+                a[0], a[1], b[0], b[1]
+            ));
+            warnings.push(w);
+        }
+        // COF strictly inside. A COF beyond the outline's box is outside (and would overflow
+        // the products below when far out).
+        let outside = || {
+            if given {
+                PartError::CofOutside {
+                    x: cof[0],
+                    y: cof[1],
+                }
+            } else {
+                lost(PartError::DefaultCofOutside {
+                    x: cof[0],
+                    y: cof[1],
+                    why: crossed
+                        .clone()
+                        .unwrap_or_else(|| "rounding on a very thin outline".into()),
+                })
+            }
+        };
+        let (lo, hi) = bbox(outline);
+        if cof[0] < lo[0] || cof[0] > hi[0] || cof[1] < lo[1] || cof[1] > hi[1] {
+            return Err(outside());
+        }
         let n = hull.len();
         for k in 0..n {
             let a = outline[hull[k]];
             let b = outline[hull[(k + 1) % n]];
             match orient(a, b, cof) {
-                Orientation::Clockwise => {
-                    return Err(PartError::CofOutside {
-                        x: cof[0],
-                        y: cof[1],
-                    })
-                }
+                Orientation::Clockwise => return Err(outside()),
                 _ => {
                     let d = cross3(a, b, cof) / dist(a, b);
                     if d <= BOUNDARY_REL_TOL * diameter {
-                        return Err(PartError::CofOnBoundary {
-                            x: cof[0],
-                            y: cof[1],
-                            i: hull[k],
-                            j: hull[(k + 1) % n],
+                        let (x, y, i, j) = (cof[0], cof[1], hull[k], hull[(k + 1) % n]);
+                        return Err(if given {
+                            PartError::CofOnBoundary { x, y, i, j }
+                        } else {
+                            lost(PartError::DefaultCofOnBoundary {
+                                x,
+                                y,
+                                i,
+                                j,
+                                why: crossed.clone().unwrap_or_else(|| {
+                                    "the outline is too thin for a centre strictly inside".into()
+                                }),
+                            })
                         });
                     }
                 }
@@ -337,6 +507,16 @@ impl Part {
     }
 }
 
+/// A number for messages: as Rust prints it between 1e-3 and 1e9, else in exponent form
+/// (`1e308`, not 309 digits).
+fn show(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e9).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
@@ -345,19 +525,24 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
-fn bbox_diagonal(pts: &[[f64; 2]]) -> f64 {
-    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+/// The corners `(min, max)` of the points' bounding box.
+fn bbox(pts: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
     for p in pts {
-        x0 = x0.min(p[0]);
-        y0 = y0.min(p[1]);
-        x1 = x1.max(p[0]);
-        y1 = y1.max(p[1]);
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
     }
+    (lo, hi)
+}
+
+fn bbox_diagonal(pts: &[[f64; 2]]) -> f64 {
     if pts.is_empty() {
-        0.0
-    } else {
-        (x1 - x0).hypot(y1 - y0)
+        return 0.0;
     }
+    let (lo, hi) = bbox(pts);
+    (hi[0] - lo[0]).hypot(hi[1] - lo[1])
 }
 
 /// Andrew's monotone chain over the given indices, with the exact orientation predicate:
@@ -455,67 +640,4 @@ fn area_centroid_of(pts: &[[f64; 2]], hull: &[usize]) -> [f64; 2] {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn renumbers_longest_edge_first_and_counter_clockwise() {
-        // Clockwise input; the longest edge is between input vertices 2 and 1.
-        let pts = [[0.0, 0.0], [3.0, 2.5], [10.0, 0.0]];
-        let (p, w) = Part::new("t", &pts, Some([2.6, 1.0]), 0.25).unwrap();
-        assert!(w.is_empty());
-        assert_eq!(p.input_indices(), &[0, 2, 1]);
-        assert_eq!(p.edge_length(0), 10.0);
-        assert!(p.xi(1) < 360.0 && p.xi(1) > p.xi(2));
-    }
-
-    #[test]
-    fn drops_repeated_collinear_and_inner_vertices_with_warnings() {
-        let pts = [
-            [0.0, 0.0],
-            [1.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 2.0],
-            [1.0, 0.5],
-            [0.0, 2.0],
-        ];
-        let (p, w) = Part::new("sq", &pts, Some([1.0, 1.0]), 0.1).unwrap();
-        assert_eq!(p.len(), 4);
-        assert!(w.contains(&PartWarning::NotConvex { dropped: vec![5] }));
-        assert!(w.contains(&PartWarning::Redundant {
-            dropped: vec![1, 3]
-        }));
-    }
-
-    #[test]
-    fn regular_polygon_e1_starts_at_the_lowest_input_index_despite_rounding() {
-        for start in 0..8 {
-            let pts: Vec<[f64; 2]> = (0..8)
-                .map(|i| {
-                    let a = (22.5 + 45.0 * ((i + start) % 8) as f64).to_radians();
-                    [10.0 * a.cos(), 10.0 * a.sin()]
-                })
-                .collect();
-            let (p, _) = Part::new("oct", &pts, Some([0.0, 0.0]), 1.0).unwrap();
-            assert_eq!(p.input_index(0), 0);
-        }
-    }
-
-    #[test]
-    fn rejects_bad_parts_with_field() {
-        let tri = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
-        let e = Part::new("x", &tri, Some([2.0, 2.0]), 0.1).unwrap_err();
-        assert_eq!(e.field(), "cof");
-        let e = Part::new("x", &tri, Some([0.5, 0.0]), 0.1).unwrap_err();
-        assert!(matches!(e, PartError::CofOnBoundary { .. }));
-        let e = Part::new("x", &tri, None, -1.0).unwrap_err();
-        assert_eq!(e.field(), "mu");
-        let e = Part::new("x", &[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]], None, 0.1).unwrap_err();
-        assert_eq!(e, PartError::ZeroArea);
-        let e = Part::new("x", &[[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]], None, 0.1).unwrap_err();
-        assert_eq!(e, PartError::TooFewPoints { distinct: 2 });
-        let e = Part::new("x", &[[0.0, f64::NAN], [1.0, 1.0], [0.0, 0.0]], None, 0.1).unwrap_err();
-        assert!(matches!(e, PartError::NonFiniteVertex { index: 0, .. }));
-    }
-}
+mod tests;
