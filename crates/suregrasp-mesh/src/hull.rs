@@ -1,6 +1,7 @@
 //! The convex hull of a part, its coplanar triangles merged into polygonal faces.
 //!
-//! The hull itself is parry3d's quickhull (`parry3d_f64::transformation::try_convex_hull`).
+//! The hull itself is parry3d's quickhull (`parry3d_f64::transformation::try_convex_hull`), on
+//! slightly perturbed points (see [`JITTER_REL`] for why).
 //! parry returns triangles; a flat face of the part (a box side, the base of a prism) comes
 //! back as several coplanar triangles, and a resting pose is a whole flat face, so they are
 //! merged here (parry has no such step): a flood fill over shared edges from a seed triangle,
@@ -55,26 +56,99 @@ pub struct Hull {
     pub faces: Vec<HullFace>,
 }
 
-/// parry3d's quickhull of some points: vertices and counter-clockwise triangles.
+/// Relative size of the perturbation given to the points before parry's quickhull (1e-10 of
+/// the diagonal, then 1e-9 and 1e-8 on the retries); see [`hull_triangles`].
+pub const JITTER_REL: f64 = 1e-10;
+
+/// Attempts at a valid hull, each with a new perturbation ten times larger.
+const ATTEMPTS: u32 = 3;
+
+/// A deterministic pseudo-random offset in `[-1, 1]^3` for point `i` (splitmix64).
+fn jitter(i: usize, attempt: u32) -> [f64; 3] {
+    let mut x = (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ 0xD1B5_4A32_D192_ED03
+        ^ u64::from(attempt).wrapping_mul(0xA24B_AED4_963E_E407);
+    [0; 3].map(|_| {
+        x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = x;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    })
+}
+
+/// parry3d's quickhull of some points: vertices (the original coordinates) and
+/// counter-clockwise triangles.
+///
+/// parry's quickhull, like most, breaks down on many coplanar or collinear points (exactly what
+/// CAD parts are made of: a hex nut's flats subdivided along their edges came back as a
+/// non-convex surface with the centre of mass outside it). So the points are moved first by a
+/// deterministic pseudo-random [`JITTER_REL`] of the diagonal, far above parry's `100 EPSILON`
+/// visibility threshold and far below [`COPLANAR_REL`]: quickhull then sees points in general
+/// position, the hull is built on the original coordinates of the points it picks, and the
+/// merge below takes the sub-tolerance creases out again. Even so quickhull sometimes folds a
+/// flat face over itself (overlapping coplanar triangles), so the merged hull is checked
+/// ([`convex_hull`]: convex at every edge, no two faces facing the same way, solid angles
+/// summing to the sphere) and rebuilt with a larger perturbation when it fails; a panic inside
+/// parry is caught and reported.
 pub(crate) fn hull_triangles(
     points: &[[f64; 3]],
+    attempt: u32,
 ) -> Result<(Vec<[f64; 3]>, Vec<[u32; 3]>), MeshError> {
-    let pts: Vec<Vector> = points
+    let (lo, hi) = crate::mesh::bounds(points);
+    let j = JITTER_REL * 10f64.powi(attempt as i32) * norm(sub(hi, lo));
+    let moved: Vec<Vector> = points
         .iter()
-        .map(|p| Vector::new(p[0], p[1], p[2]))
+        .enumerate()
+        .map(|(i, p)| {
+            let d = jitter(i, attempt);
+            Vector::new(p[0] + j * d[0], p[1] + j * d[1], p[2] + j * d[2])
+        })
         .collect();
-    // parry panics on some degenerate inputs in debug builds' asserts; its `try_` entry point
-    // returns errors for the ones it knows, so only those are mapped.
-    let (v, t) = parry3d_f64::transformation::try_convex_hull(&pts)
+    let key = |p: &Vector| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+    let back: HashMap<[u64; 3], usize> =
+        moved.iter().enumerate().map(|(i, p)| (key(p), i)).collect();
+    let hull = std::panic::catch_unwind(|| parry3d_f64::transformation::try_convex_hull(&moved))
+        .map_err(|_| MeshError::Hull("parry3d's quickhull panicked".into()))?
         .map_err(|e| MeshError::Hull(e.to_string()))?;
-    Ok((v.iter().map(|p| [p.x, p.y, p.z]).collect(), t))
+    let (v, t) = hull;
+    let mut out = Vec::with_capacity(v.len());
+    for p in &v {
+        let Some(&i) = back.get(&key(p)) else {
+            return Err(MeshError::Hull(
+                "parry3d's quickhull returned a point it was not given".into(),
+            ));
+        };
+        out.push(points[i]);
+    }
+    Ok((out, t))
 }
 
 /// The convex hull of a validated mesh, with coplanar triangles merged.
 pub fn convex_hull(mesh: &Mesh) -> Result<Hull, MeshError> {
-    let (vertices, tris) = hull_triangles(mesh.vertices())?;
-    let diag = mesh.diagonal();
-    let tol = COPLANAR_REL * diag;
+    convex_hull_of(mesh.vertices())
+}
+
+/// The convex hull of some points (at least four, not coplanar).
+pub(crate) fn convex_hull_of(points: &[[f64; 3]]) -> Result<Hull, MeshError> {
+    let (lo, hi) = crate::mesh::bounds(points);
+    let tol = COPLANAR_REL * norm(sub(hi, lo));
+    let mut last = MeshError::Hull("no attempt".into());
+    for attempt in 0..ATTEMPTS {
+        match hull_triangles(points, attempt).and_then(|(v, t)| merge(v, t, tol)) {
+            Ok(h) => match check(&h, tol) {
+                Ok(()) => return Ok(h),
+                Err(e) => last = e,
+            },
+            Err(e) => last = e,
+        }
+    }
+    Err(last)
+}
+
+/// Merge parry's triangles into flat faces.
+fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull, MeshError> {
     let nt = tris.len();
     // Directed edge -> triangle.
     let mut edge_of: HashMap<(u32, u32), usize> = HashMap::with_capacity(3 * nt);
@@ -87,10 +161,21 @@ pub fn convex_hull(mesh: &Mesh) -> Result<Hull, MeshError> {
         let [a, b, c] = t.map(|i| vertices[i as usize]);
         cross(sub(b, a), sub(c, a))
     };
+    // Slivers: triangles of (nearly) collinear points, along an edge of the hull (quickhull
+    // makes them from the collinear points the jitter separated). Their normal means nothing;
+    // they join a neighbouring face afterwards (their points lie on both faces' planes).
+    let sliver: Vec<bool> = tris
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| vertices[i as usize]);
+            let longest = norm(sub(b, a)).max(norm(sub(c, b))).max(norm(sub(a, c)));
+            norm(cross(sub(b, a), sub(c, a))) <= tol * longest
+        })
+        .collect();
     let mut group = vec![usize::MAX; nt];
     let mut groups: Vec<Vec<usize>> = Vec::new();
     for seed in 0..nt {
-        if group[seed] != usize::MAX {
+        if group[seed] != usize::MAX || sliver[seed] {
             continue;
         }
         let g = groups.len();
@@ -108,7 +193,7 @@ pub fn convex_hull(mesh: &Mesh) -> Result<Hull, MeshError> {
                 let Some(&u) = edge_of.get(&(t[(e + 1) % 3], t[e])) else {
                     continue;
                 };
-                if group[u] != usize::MAX {
+                if group[u] != usize::MAX || sliver[u] {
                     continue;
                 }
                 let tu = tris[u];
@@ -122,6 +207,35 @@ pub fn convex_hull(mesh: &Mesh) -> Result<Hull, MeshError> {
             }
         }
         groups.push(members);
+    }
+    // Slivers join the face of a neighbour, in rounds (a sliver next to slivers only waits).
+    loop {
+        let mut changed = false;
+        let mut left = false;
+        for i in 0..nt {
+            if group[i] != usize::MAX {
+                continue;
+            }
+            let t = tris[i];
+            let g = (0..3)
+                .filter_map(|e| edge_of.get(&(t[(e + 1) % 3], t[e])))
+                .map(|&u| group[u])
+                .find(|&g| g != usize::MAX);
+            match g {
+                Some(g) => {
+                    group[i] = g;
+                    groups[g].push(i);
+                    changed = true;
+                }
+                None => left = true,
+            }
+        }
+        if !left {
+            break;
+        }
+        if !changed {
+            return Err(MeshError::Hull("the hull is made of slivers only".into()));
+        }
     }
     let mut faces = Vec::with_capacity(groups.len());
     for (g, members) in groups.iter().enumerate() {
@@ -176,6 +290,62 @@ pub fn convex_hull(mesh: &Mesh) -> Result<Hull, MeshError> {
         });
     }
     Ok(Hull { vertices, faces })
+}
+
+/// A valid convex hull: convex at every edge, no two faces facing the same way (a face split
+/// by a fold), and solid angles from an interior point summing to `4 pi` (nothing covered twice).
+fn check(hull: &Hull, tol: f64) -> Result<(), MeshError> {
+    let (faces, vertices) = (&hull.faces, &hull.vertices);
+    // Convex at every edge: each face's neighbours lie below its plane. (A closed surface that
+    // is locally convex everywhere is convex.)
+    for (g, f) in faces.iter().enumerate() {
+        for &(_, _, other) in &f.boundary {
+            if faces[other]
+                .polygon
+                .iter()
+                .any(|&i| dot(f.normal, vertices[i]) > f.offset + 10.0 * tol)
+            {
+                return Err(MeshError::Hull(format!(
+                    "the hull is not convex between its faces {g} and {other}"
+                )));
+            }
+        }
+    }
+    let mut normals: Vec<([f64; 3], usize)> = faces
+        .iter()
+        .enumerate()
+        .map(|(i, f)| (f.normal, i))
+        .collect();
+    normals.sort_by(|a, b| a.0[0].total_cmp(&b.0[0]));
+    for (i, a) in normals.iter().enumerate() {
+        for b in &normals[i + 1..] {
+            if b.0[0] - a.0[0] > 1e-9 {
+                break;
+            }
+            if dot(a.0, b.0) > 1.0 - 1e-12 {
+                return Err(MeshError::Hull(format!(
+                    "the hull's faces {} and {} face the same way",
+                    a.1, b.1
+                )));
+            }
+        }
+    }
+    let n = vertices.len() as f64;
+    let inner = vertices.iter().fold([0.0; 3], |s, v| {
+        [s[0] + v[0] / n, s[1] + v[1] / n, s[2] + v[2] / n]
+    });
+    let total: f64 = faces
+        .iter()
+        .flat_map(|f| &f.triangles)
+        .map(|t| crate::poses::solid_angle(t.map(|i| sub(vertices[i as usize], inner))))
+        .sum();
+    if (total / (4.0 * std::f64::consts::PI) - 1.0).abs() > 1e-9 {
+        return Err(MeshError::Hull(format!(
+            "the hull covers {:.6} of the sphere around an inner point",
+            total / (4.0 * std::f64::consts::PI)
+        )));
+    }
+    Ok(())
 }
 
 /// The loop's corners: vertices where the boundary turns by more than `tol` (distance of the

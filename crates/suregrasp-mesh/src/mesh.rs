@@ -306,7 +306,9 @@ impl Mesh {
 
     /// The convex hull of some points as a mesh (parry3d's quickhull).
     fn hull_of(points: &[[f64; 3]]) -> Result<Mesh, MeshError> {
-        let (v, t) = crate::hull::hull_triangles(points)?;
+        let h = crate::hull::convex_hull_of(points)?;
+        let v = h.vertices;
+        let t = h.faces.into_iter().flat_map(|f| f.triangles).collect();
         Mesh::build(v, t, None, &Options::default())
     }
 }
@@ -339,12 +341,14 @@ enum EdgeCheck {
 
 /// Count, for every undirected edge, its traversals in each direction.
 fn edge_balance(tris: &[[u32; 3]]) -> EdgeCheck {
-    // key (min, max) -> (forward count, backward count, a face using it)
-    let mut edges: HashMap<(u32, u32), (u32, u32, usize)> = HashMap::with_capacity(tris.len() * 2);
+    // key (min, max) -> (forward count, backward count, the first and the last face using it)
+    type Uses = (u32, u32, usize, usize);
+    let mut edges: HashMap<(u32, u32), Uses> = HashMap::with_capacity(tris.len() * 2);
     for (f, t) in tris.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
-            let e = edges.entry((a.min(b), a.max(b))).or_insert((0, 0, f));
+            let e = edges.entry((a.min(b), a.max(b))).or_insert((0, 0, f, f));
+            e.3 = f;
             if a < b {
                 e.0 += 1;
             } else {
@@ -353,8 +357,11 @@ fn edge_balance(tris: &[[u32; 3]]) -> EdgeCheck {
         }
     }
     let (mut open, mut open_face) = (0, usize::MAX);
-    let (mut bad, mut bad_face) = (0, usize::MAX);
-    for &(fw, bw, f) in edges.values() {
+    // A flipped face has all three of its edges unbalanced, its neighbours one each: name the
+    // face with the most.
+    let mut bad = 0;
+    let mut bad_faces: HashMap<usize, usize> = HashMap::new();
+    for &(fw, bw, f, g) in edges.values() {
         if fw == bw {
             continue;
         }
@@ -363,7 +370,10 @@ fn edge_balance(tris: &[[u32; 3]]) -> EdgeCheck {
             open_face = open_face.min(f);
         } else {
             bad += 1;
-            bad_face = bad_face.min(f);
+            *bad_faces.entry(f).or_default() += 1;
+            if g != f {
+                *bad_faces.entry(g).or_default() += 1;
+            }
         }
     }
     if open > 0 {
@@ -372,10 +382,11 @@ fn edge_balance(tris: &[[u32; 3]]) -> EdgeCheck {
             face: open_face,
         }
     } else if bad > 0 {
-        EdgeCheck::Inconsistent {
-            edges: bad,
-            face: bad_face,
-        }
+        let face = bad_faces
+            .iter()
+            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+            .map_or(0, |(&f, _)| f);
+        EdgeCheck::Inconsistent { edges: bad, face }
     } else {
         EdgeCheck::Ok
     }

@@ -267,7 +267,7 @@ fn com_outside(c: [f64; 3]) -> MeshError {
 
 /// Solid angle of the triangle `(a, b, c)` seen from the origin (Van Oosterom and Strackee
 /// 1983), positive when it is counter-clockwise seen from the origin's outside.
-fn solid_angle([a, b, c]: [[f64; 3]; 3]) -> f64 {
+pub(crate) fn solid_angle([a, b, c]: [[f64; 3]; 3]) -> f64 {
     let (la, lb, lc) = (norm(a), norm(b), norm(c));
     let num = dot(a, cross(b, c));
     let den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
