@@ -27,22 +27,35 @@ fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// The convex hull, counter-clockwise, starting at the lowest-x (then lowest-y) point, without
 /// collinear or repeated points. Fewer than three points come back as they are (deduplicated).
 pub fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut p: Vec<[f64; 2]> = points.to_vec();
-    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    p.dedup();
+    convex_hull_indices(points)
+        .into_iter()
+        .map(|i| points[i])
+        .collect()
+}
+
+/// [`convex_hull`] as indices into `points` (of repeated points, the first in sorted order).
+pub fn convex_hull_indices(points: &[[f64; 2]]) -> Vec<usize> {
+    let mut p: Vec<usize> = (0..points.len()).collect();
+    p.sort_by(|&a, &b| {
+        let (a, b) = (points[a], points[b]);
+        a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1]))
+    });
+    p.dedup_by(|a, b| points[*a] == points[*b]);
     if p.len() < 3 {
         return p;
     }
-    let mut lower: Vec<[f64; 2]> = Vec::new();
+    let turn =
+        |h: &[usize], q: usize| orient(points[h[h.len() - 2]], points[h[h.len() - 1]], points[q]);
+    let mut lower: Vec<usize> = Vec::new();
     for &q in &p {
-        while lower.len() >= 2 && orient(lower[lower.len() - 2], lower[lower.len() - 1], q) <= 0.0 {
+        while lower.len() >= 2 && turn(&lower, q) <= 0.0 {
             lower.pop();
         }
         lower.push(q);
     }
-    let mut upper: Vec<[f64; 2]> = Vec::new();
+    let mut upper: Vec<usize> = Vec::new();
     for &q in p.iter().rev() {
-        while upper.len() >= 2 && orient(upper[upper.len() - 2], upper[upper.len() - 1], q) <= 0.0 {
+        while upper.len() >= 2 && turn(&upper, q) <= 0.0 {
             upper.pop();
         }
         upper.push(q);

@@ -7,8 +7,10 @@
 //! merged here (parry has no such step): a flood fill over shared edges from a seed triangle,
 //! taking a neighbour when its far vertex lies within [`COPLANAR_REL`] of the diagonal from the
 //! **seed's** plane (comparing with the seed, not with the last triangle taken, keeps a finely
-//! tessellated curved surface from merging into one face by small steps). Each face keeps its
-//! boundary as segments, each with the face on its other side, which is what rolling needs.
+//! tessellated curved surface from merging into one face by small steps). A face's polygon is
+//! the 2-D hull of its points (robust where the triangles' own boundary would pinch), and each
+//! polygon edge knows the face across it (found geometrically: the face whose plane holds the
+//! edge and turns least, which is where a part rolling over that edge lands).
 //!
 //! # Example
 //!
@@ -37,11 +39,11 @@ pub struct HullFace {
     pub normal: [f64; 3],
     /// Plane offset: `normal . x = offset` on the face.
     pub offset: f64,
-    /// The corners, indices into [`Hull::vertices`], counter-clockwise seen from outside,
-    /// collinear points dropped.
+    /// The corners, indices into [`Hull::vertices`], counter-clockwise seen from outside
+    /// (the 2-D hull of the face's points: exactly collinear points dropped).
     pub polygon: Vec<usize>,
-    /// The boundary as hull-triangle edges `(from, to, neighbour face)`, in order,
-    /// counter-clockwise seen from outside (several segments may lie on one polygon side).
+    /// The polygon's edges `(from, to, neighbour face)`, in order: across each edge, the face
+    /// whose plane holds the edge and turns least from this one.
     pub boundary: Vec<(usize, usize, usize)>,
     /// The hull triangles making up the face.
     pub triangles: Vec<[u32; 3]>,
@@ -137,7 +139,7 @@ pub(crate) fn convex_hull_of(points: &[[f64; 3]]) -> Result<Hull, MeshError> {
     let mut last = MeshError::Hull("no attempt".into());
     for attempt in 0..ATTEMPTS {
         match hull_triangles(points, attempt).and_then(|(v, t)| merge(v, t, tol)) {
-            Ok(h) => match check(&h, tol) {
+            Ok(h) => match check(&h) {
                 Ok(()) => return Ok(h),
                 Err(e) => last = e,
             },
@@ -162,8 +164,9 @@ fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull,
         cross(sub(b, a), sub(c, a))
     };
     // Slivers: triangles of (nearly) collinear points, along an edge of the hull (quickhull
-    // makes them from the collinear points the jitter separated). Their normal means nothing;
-    // they join a neighbouring face afterwards (their points lie on both faces' planes).
+    // makes them from the collinear points the jitter separated) or in a finely divided curve.
+    // Their normal means nothing: they never seed a face, join one when flat on its seed's
+    // plane, and otherwise join a neighbour's face afterwards.
     let sliver: Vec<bool> = tris
         .iter()
         .map(|t| {
@@ -193,14 +196,16 @@ fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull,
                 let Some(&u) = edge_of.get(&(t[(e + 1) % 3], t[e])) else {
                     continue;
                 };
-                if group[u] != usize::MAX || sliver[u] {
+                if group[u] != usize::MAX {
                     continue;
                 }
                 let tu = tris[u];
                 let flat = tu
                     .iter()
                     .all(|&i| (dot(n, vertices[i as usize]) - o).abs() <= tol);
-                if flat && dot(tri_normal(&tu), n) > 0.0 {
+                // A flat sliver is taken (and passed through: a finely divided circle's cap is
+                // made of slivers), whatever its meaningless normal says.
+                if flat && (sliver[u] || dot(tri_normal(&tu), n) > 0.0) {
                     group[u] = g;
                     members.push(u);
                 }
@@ -237,8 +242,10 @@ fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull,
             return Err(MeshError::Hull("the hull is made of slivers only".into()));
         }
     }
-    let mut faces = Vec::with_capacity(groups.len());
-    for (g, members) in groups.iter().enumerate() {
+    // Convex at every edge of parry's triangles: the neighbour's far vertex lies below the
+    // plane of this triangle's face (a closed surface that is locally convex is convex).
+    let mut planes = Vec::with_capacity(groups.len());
+    for members in &groups {
         let mut ns = [0.0; 3];
         for &m in members {
             let n = tri_normal(&tris[m]);
@@ -246,41 +253,116 @@ fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull,
         }
         let l = norm(ns);
         let normal = [ns[0] / l, ns[1] / l, ns[2] / l];
-        // Boundary: edges whose twin belongs to another face.
-        let mut next: HashMap<usize, (usize, usize)> = HashMap::new();
+        let mut count = 0.0;
+        let mut sum = 0.0;
         for &m in members {
-            let t = tris[m];
-            for e in 0..3 {
-                let (a, b) = (t[e], t[(e + 1) % 3]);
-                let other = edge_of.get(&(b, a)).map(|&u| group[u]).unwrap_or(g);
-                if other != g {
-                    next.insert(a as usize, (b as usize, other));
+            for &i in &tris[m] {
+                sum += dot(normal, vertices[i as usize]);
+                count += 1.0;
+            }
+        }
+        planes.push((normal, sum / count));
+    }
+    for (i, t) in tris.iter().enumerate() {
+        let (n, o) = planes[group[i]];
+        for e in 0..3 {
+            if let Some(&u) = edge_of.get(&(t[(e + 1) % 3], t[e])) {
+                if tris[u]
+                    .iter()
+                    .any(|&k| dot(n, vertices[k as usize]) > o + 10.0 * tol)
+                {
+                    return Err(MeshError::Hull(format!(
+                        "the hull is not convex between its faces {} and {}",
+                        group[i], group[u]
+                    )));
                 }
             }
         }
-        let Some(&start) = next.keys().min() else {
-            return Err(MeshError::Hull(format!("hull face {g} has no boundary")));
-        };
-        let mut boundary = Vec::with_capacity(next.len());
-        let mut a = start;
-        while let Some(&(b, other)) = next.get(&a) {
-            boundary.push((a, b, other));
-            a = b;
-            if a == start || boundary.len() > next.len() {
-                break;
+    }
+    // Which faces each vertex belongs to.
+    let mut faces_of: Vec<Vec<usize>> = vec![Vec::new(); vertices.len()];
+    for (g, members) in groups.iter().enumerate() {
+        for &m in members {
+            for &i in &tris[m] {
+                let f = &mut faces_of[i as usize];
+                if f.last() != Some(&g) && !f.contains(&g) {
+                    f.push(g);
+                }
             }
         }
-        if a != start || boundary.len() != next.len() {
-            return Err(MeshError::Hull(format!(
-                "hull face {g}'s boundary is not one loop"
-            )));
-        }
-        let offset = boundary
+    }
+    let mut faces = Vec::with_capacity(groups.len());
+    for (g, members) in groups.iter().enumerate() {
+        let (normal, offset) = planes[g];
+        // The polygon: the 2-D hull of the face's points in a frame (u, v) with u x v = normal,
+        // so counter-clockwise there is counter-clockwise seen from outside.
+        let (u, v) = frame(normal);
+        let mut ids: Vec<usize> = members
             .iter()
-            .map(|&(a, _, _)| dot(normal, vertices[a]))
-            .sum::<f64>()
-            / boundary.len() as f64;
-        let polygon = drop_collinear(&vertices, &boundary, tol);
+            .flat_map(|&m| tris[m].map(|i| i as usize))
+            .collect();
+        ids.sort_unstable();
+        ids.dedup();
+        let pts: Vec<[f64; 2]> = ids
+            .iter()
+            .map(|&i| [dot(u, vertices[i]), dot(v, vertices[i])])
+            .collect();
+        let polygon: Vec<usize> = crate::geom2::convex_hull_indices(&pts)
+            .into_iter()
+            .map(|k| ids[k])
+            .collect();
+        if polygon.len() < 3 {
+            return Err(MeshError::Hull(format!("hull face {g} has no area")));
+        }
+        // Across each polygon edge, the face turned least from this one among the faces whose
+        // plane holds the edge (rotating about the edge, that face meets the table first).
+        let mut boundary = Vec::with_capacity(polygon.len());
+        let holds = |h: usize, a: usize, b: usize| {
+            let (nh, oh) = planes[h];
+            h != g
+                && (dot(nh, vertices[a]) - oh).abs() <= 10.0 * tol
+                && (dot(nh, vertices[b]) - oh).abs() <= 10.0 * tol
+        };
+        let least_turned = |it: &mut dyn Iterator<Item = usize>| {
+            it.max_by(|&x, &y| dot(planes[x].0, normal).total_cmp(&dot(planes[y].0, normal)))
+        };
+        // The faces next to this one across parry's triangle edges, when the corners' own faces
+        // do not hold the edge (slivers can take a face's points along an edge).
+        let mut adjacent: Option<Vec<usize>> = None;
+        for k in 0..polygon.len() {
+            let (a, b) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+            let mut near = faces_of[a]
+                .iter()
+                .chain(&faces_of[b])
+                .copied()
+                .filter(|&h| holds(h, a, b));
+            let mut best = least_turned(&mut near);
+            if best.is_none() {
+                let adj = adjacent.get_or_insert_with(|| {
+                    let mut v: Vec<usize> = Vec::new();
+                    for &m in members {
+                        let t = tris[m];
+                        for e in 0..3 {
+                            if let Some(&u) = edge_of.get(&(t[(e + 1) % 3], t[e])) {
+                                if group[u] != g {
+                                    v.push(group[u]);
+                                }
+                            }
+                        }
+                    }
+                    v.sort_unstable();
+                    v.dedup();
+                    v
+                });
+                best = least_turned(&mut adj.iter().copied().filter(|&h| holds(h, a, b)));
+            }
+            let Some(h) = best else {
+                return Err(MeshError::Hull(format!(
+                    "hull face {g} has no neighbour across its edge {a}-{b}"
+                )));
+            };
+            boundary.push((a, b, h));
+        }
         faces.push(HullFace {
             normal,
             offset,
@@ -292,25 +374,24 @@ fn merge(vertices: Vec<[f64; 3]>, tris: Vec<[u32; 3]>, tol: f64) -> Result<Hull,
     Ok(Hull { vertices, faces })
 }
 
-/// A valid convex hull: convex at every edge, no two faces facing the same way (a face split
-/// by a fold), and solid angles from an interior point summing to `4 pi` (nothing covered twice).
-fn check(hull: &Hull, tol: f64) -> Result<(), MeshError> {
+/// An orthonormal pair `(u, v)` with `u x v = n`.
+fn frame(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let a = if n[0].abs() < 0.6 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let u = cross(a, n);
+    let l = norm(u);
+    let u = [u[0] / l, u[1] / l, u[2] / l];
+    (u, cross(n, u))
+}
+
+/// A valid convex hull (convexity at every edge is checked in [`merge`]): no two faces facing
+/// the same way (a face split by a fold), and solid angles from an interior point summing to
+/// `4 pi` (nothing covered twice).
+fn check(hull: &Hull) -> Result<(), MeshError> {
     let (faces, vertices) = (&hull.faces, &hull.vertices);
-    // Convex at every edge: each face's neighbours lie below its plane. (A closed surface that
-    // is locally convex everywhere is convex.)
-    for (g, f) in faces.iter().enumerate() {
-        for &(_, _, other) in &f.boundary {
-            if faces[other]
-                .polygon
-                .iter()
-                .any(|&i| dot(f.normal, vertices[i]) > f.offset + 10.0 * tol)
-            {
-                return Err(MeshError::Hull(format!(
-                    "the hull is not convex between its faces {g} and {other}"
-                )));
-            }
-        }
-    }
     let mut normals: Vec<([f64; 3], usize)> = faces
         .iter()
         .enumerate()
@@ -346,34 +427,4 @@ fn check(hull: &Hull, tol: f64) -> Result<(), MeshError> {
         )));
     }
     Ok(())
-}
-
-/// The loop's corners: vertices where the boundary turns by more than `tol` (distance of the
-/// vertex from the line through its neighbours on the loop).
-fn drop_collinear(v: &[[f64; 3]], boundary: &[(usize, usize, usize)], tol: f64) -> Vec<usize> {
-    let mut pts: Vec<usize> = boundary.iter().map(|b| b.0).collect();
-    loop {
-        let n = pts.len();
-        if n <= 3 {
-            return pts;
-        }
-        let mut removed = false;
-        let mut out = Vec::with_capacity(n);
-        for i in 0..n {
-            let (p, q, r) = (v[pts[(i + n - 1) % n]], v[pts[i]], v[pts[(i + 1) % n]]);
-            let pr = sub(r, p);
-            let dist = norm(cross(pr, sub(q, p))) / norm(pr);
-            // Remove at most every other vertex per pass, so a run of collinear points is
-            // judged against real corners.
-            if dist <= tol && !removed {
-                removed = true;
-                continue;
-            }
-            out.push(pts[i]);
-        }
-        if !removed {
-            return pts;
-        }
-        pts = out;
-    }
 }
