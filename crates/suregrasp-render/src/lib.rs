@@ -80,6 +80,7 @@
 //! ```
 
 mod layout;
+pub mod poses;
 mod shrunk;
 mod squeezing;
 mod style;

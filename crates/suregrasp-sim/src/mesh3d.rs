@@ -211,7 +211,12 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// One drop from orientation `q`: the body-frame direction pointing down at rest, if it came to
 /// rest in time.
-fn drop_once(a: &Analysis, mass: &MassProperties, q: Rotation, s: &DropSettings) -> Option<[f64; 3]> {
+fn drop_once(
+    a: &Analysis,
+    mass: &MassProperties,
+    q: Rotation,
+    s: &DropSettings,
+) -> Option<[f64; 3]> {
     let mut w = world(s.table_mu, s.restitution);
     let low = a
         .hull
@@ -220,7 +225,10 @@ fn drop_once(a: &Analysis, mass: &MassProperties, q: Rotation, s: &DropSettings)
         .map(|p| (q * Vector::new(p[0], p[1], p[2])).z)
         .fold(f64::INFINITY, f64::min);
     let body = RigidBodyBuilder::dynamic()
-        .pose(Pose3::from_parts(Vector::new(0.0, 0.0, s.height_m - low), q))
+        .pose(Pose3::from_parts(
+            Vector::new(0.0, 0.0, s.height_m - low),
+            q,
+        ))
         .can_sleep(false)
         .additional_mass_properties(*mass);
     let (h, _) = w.insert(body, hull_collider(a, s.restitution)?);
@@ -278,8 +286,11 @@ pub fn push_at_height(
     let width = placed.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
     let (half_t, half_h) = (0.001, 0.001);
     let gap = 0.002;
-    let finger = RigidBodyBuilder::kinematic_velocity_based()
-        .translation(Vector::new(back - gap - half_t, 0.0, h));
+    let finger = RigidBodyBuilder::kinematic_velocity_based().translation(Vector::new(
+        back - gap - half_t,
+        0.0,
+        h,
+    ));
     let (fh, _) = w.insert(
         finger,
         ColliderBuilder::cuboid(half_t, 2.0 * width + 0.01, half_h)
