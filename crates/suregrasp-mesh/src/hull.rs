@@ -97,7 +97,7 @@ fn jitter(i: usize, attempt: u32) -> [f64; 3] {
 pub(crate) fn hull_triangles(
     points: &[[f64; 3]],
     attempt: u32,
-) -> Result<(Vec<[f64; 3]>, Vec<[u32; 3]>), MeshError> {
+) -> Result<crate::shapes::Solid, MeshError> {
     let (lo, hi) = crate::mesh::bounds(points);
     let j = JITTER_REL * 10f64.powi(attempt as i32) * norm(sub(hi, lo));
     let moved: Vec<Vector> = points

@@ -250,7 +250,6 @@ fn parse_obj(bytes: &[u8], unit: Unit, options: &Options) -> Result<Mesh, MeshEr
         single_index: false,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     };
     let models = match tobj::load_obj_buf(&mut cur, &load, |_| Err(tobj::LoadError::OpenFileFailed))
     {

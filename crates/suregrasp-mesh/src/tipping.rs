@@ -117,7 +117,8 @@ pub fn tips(footprint: &[[f64; 2]], o: [f64; 2], h: f64, mu_table: f64, theta_de
 pub fn min_reach(footprint: &[[f64; 2]], o: [f64; 2], range: (f64, f64)) -> f64 {
     let (lo, hi) = range;
     let width = hi - lo;
-    if !(width >= 0.0) {
+    // Also refuses NaN.
+    if width.is_nan() || width < 0.0 {
         return 0.0;
     }
     let mut best = reach(footprint, o, lo).min(reach(footprint, o, hi));

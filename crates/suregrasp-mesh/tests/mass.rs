@@ -72,8 +72,8 @@ fn hollow_box_is_the_outer_box_minus_the_inner() {
     let (vo, vi) = (0.04f64.powi(3), 0.02f64.powi(3));
     assert!(rel(mp.volume, vo - vi) < 1e-12);
     let ci = [off[0] + 0.01, off[1] + 0.01, off[2] + 0.01];
-    for k in 0..3 {
-        let c = (vo * 0.02 - vi * ci[k]) / (vo - vi);
+    for (k, cik) in ci.iter().enumerate() {
+        let c = (vo * 0.02 - vi * cik) / (vo - vi);
         assert!(
             (mp.centre_of_mass[k] - c).abs() < 1e-15,
             "{:?}",

@@ -16,7 +16,7 @@ fn poses(m: &Mesh) -> Vec<Pose> {
 }
 
 /// The pose resting on the face whose outward normal is closest to `n` (mesh frame).
-fn pose_on<'a>(p: &'a [Pose], n: [f64; 3]) -> &'a Pose {
+fn pose_on(p: &[Pose], n: [f64; 3]) -> &Pose {
     p.iter()
         .max_by(|a, b| {
             let d = |q: &Pose| q.normal[0] * n[0] + q.normal[1] * n[1] + q.normal[2] * n[2];

@@ -150,8 +150,12 @@ fn hull_collider(a: &Analysis, restitution: f64) -> Option<ColliderBuilder> {
             tris.push([f.polygon[0], f.polygon[k], f.polygon[k + 1]].map(|i| i as u32));
         }
     }
+    // rapier refuses some hulls as convex meshes (nearly collinear corners, as on the nut's
+    // subdivided flats); then it builds its own hull of the same points.
+    let builder = ColliderBuilder::convex_mesh(pts.clone(), &tris)
+        .or_else(|| ColliderBuilder::convex_hull(&pts))?;
     Some(
-        ColliderBuilder::convex_mesh(pts, &tris)?
+        builder
             .density(0.0)
             .friction(10.0)
             .friction_combine_rule(CoefficientCombineRule::Min)
