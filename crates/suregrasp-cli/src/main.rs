@@ -5,15 +5,20 @@
 //! 2 bad input (a part file, a command-line value, or a usage error reported by clap).
 
 mod commands;
+mod documents;
 mod examples;
 mod output;
 mod partfile;
+mod request;
 mod simulate;
+mod text;
 mod validate;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use suregrasp_core::diagram::DiagramKind;
+use suregrasp_core::motion::Motion;
 
 /// A problem with the user's input: reported as one message, exit code 2.
 #[derive(Debug)]
@@ -57,36 +62,34 @@ enum Command {
     Validate(validate::ValidateArgs),
 }
 
-/// Which diagram to compute.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DiagramKindArg {
-    /// One plane pushing the part (Brost's Figure 23).
-    PushStability,
-    /// Both planes touching at once: seek lines, avoidance regions, basins (Figure 42).
-    SeekAvoidance,
-    /// Plane #1 touches first, then squeezes (Figure 44b).
-    OffsetGrasp,
-    /// Plane #2 touches first, in plane #1's coordinates (Figure 45b).
-    OffsetGraspPlane2,
-    /// Either plane may touch first (Figure 46).
-    SqueezeGrasp,
-    /// Plane #1 pushes until the part settles, then plane #2 closes (Figure 58).
-    PushGrasp,
+/// The diagram kinds as clap values: the core's names, each with its description.
+fn kind_values() -> impl clap::builder::TypedValueParser<Value = DiagramKind> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(
+        DiagramKind::ALL.map(|k| PossibleValue::new(k.name()).help(k.about())),
+    )
+    .map(|s| DiagramKind::from_name(&s).expect("a possible value"))
 }
 
-/// Which motion a query asks about.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Motion {
-    /// One plane pushing the part.
-    Push,
-    /// Two planes squeezing; either may touch first.
-    Squeeze,
-    /// Two planes squeezing; plane #1 touches first.
-    Offset,
-    /// Two planes squeezing; plane #2 touches first.
-    Offset2,
-    /// Plane #1 pushes until the part settles, then plane #2 closes.
-    PushGrasp,
+/// The motions as clap values.
+pub(crate) fn motion_values() -> impl clap::builder::TypedValueParser<Value = Motion> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(Motion::ALL.map(|m| PossibleValue::new(m.name()).help(m.about())))
+        .map(|s| Motion::from_name(&s).expect("a possible value"))
+}
+
+/// What an analysis must hold for (the core's `Spec`): the friction, the uncertainty bounds
+/// and the untouchable edges. Each replaces (the edges add to) the part file's.
+#[derive(Args, Debug, Default, Clone)]
+pub struct SpecArgs {
+    #[command(flatten)]
+    pub u: UncertaintyArgs,
+    /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
+    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
+    /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
+    /// file's "avoid_edges".
+    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
+    pub avoid_edge: Vec<String>,
 }
 
 /// The friction coefficient and the uncertainty bounds: each replaces the part file's value.
@@ -132,18 +135,12 @@ pub struct UncertaintyArgs {
 #[derive(Args, Debug)]
 pub struct DiagramArgs {
     /// The diagram to compute.
-    #[arg(value_enum)]
-    pub kind: DiagramKindArg,
+    #[arg(value_parser = kind_values())]
+    pub kind: DiagramKind,
     /// The part file (JSON).
     pub part: PathBuf,
     #[command(flatten)]
-    pub u: UncertaintyArgs,
-    /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
-    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
-    /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
-    /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
-    pub avoid_edge: Vec<String>,
+    pub spec: SpecArgs,
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -157,7 +154,7 @@ pub struct QueryArgs {
     /// The part file (JSON).
     pub part: PathBuf,
     /// The motion.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = motion_values())]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
@@ -167,13 +164,7 @@ pub struct QueryArgs {
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub delta: f64,
     #[command(flatten)]
-    pub u: UncertaintyArgs,
-    /// Make edge eK untouchable (e.g. wet glue): the move may not lie a finger flat on it while
-    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
-    /// `e2`, as the outputs name edges); repeat the flag for several edges. A move that would touch one is not guaranteed. Adds to the part
-    /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
-    pub avoid_edge: Vec<String>,
+    pub spec: SpecArgs,
 }
 
 #[derive(Args, Debug)]
@@ -184,13 +175,7 @@ pub struct PlanArgs {
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
     pub out: PathBuf,
     #[command(flatten)]
-    pub u: UncertaintyArgs,
-    /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
-    /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
-    /// `e2`, as the outputs name edges); repeat the flag for several edges. Adds to the part
-    /// file's "avoid_edges".
-    #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
-    pub avoid_edge: Vec<String>,
+    pub spec: SpecArgs,
     /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,
     /// "kind": "plan") to FILE.
     #[arg(long, value_name = "FILE")]

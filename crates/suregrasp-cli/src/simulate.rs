@@ -3,19 +3,21 @@
 //! the `query` answer for the same motion (`squeeze` is located in the squeeze-grasp diagram,
 //! `offset` in offset-grasp, `offset2` in offset-grasp-plane2, `push-grasp` in push-grasp).
 
-use crate::commands::{bad, check_angle, check_mu, check_phi, load_part, same_file};
+use crate::commands::same_file;
 use crate::output::{write_file, Out};
-use crate::Motion;
+use crate::request::{bad, check_angle, check_mu, check_phi, load_part};
 use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use suregrasp_core::diagram::{Diagram, DiagramKind, Location};
+use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::diagram::{Diagram, Location, Move};
+use suregrasp_core::motion::Motion;
 use suregrasp_core::part::Part;
-use suregrasp_core::report::{query, FeatureRef, QueryReport};
-use suregrasp_sim::validate::{agrees, diagrams, outcome_name};
+use suregrasp_core::report::{FeatureRef, QueryReport};
+use suregrasp_sim::validate::{agrees, outcome_name};
 use suregrasp_sim::{End, Friction, MoveResult, Settings, SimError, Touch, Trajectory};
 
 /// Table friction used when `--table-mu` is not given.
@@ -27,7 +29,7 @@ pub struct SimulateArgs {
     pub part: PathBuf,
     /// The motion: `push` (one finger), `squeeze` (both at once), `offset` (finger 1 first),
     /// `offset2` (finger 2 first), `push-grasp` (finger 1 pushes until settled, then squeeze).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::motion_values())]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
@@ -48,17 +50,6 @@ pub struct SimulateArgs {
     /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
-}
-
-/// The simulation's motion for the CLI's.
-pub fn sim_motion(m: Motion) -> suregrasp_sim::Motion {
-    match m {
-        Motion::Push => suregrasp_sim::Motion::Push,
-        Motion::Squeeze => suregrasp_sim::Motion::Squeeze,
-        Motion::Offset => suregrasp_sim::Motion::Offset,
-        Motion::Offset2 => suregrasp_sim::Motion::Offset2,
-        Motion::PushGrasp => suregrasp_sim::Motion::PushGrasp,
-    }
 }
 
 /// Validate a friction coefficient given on the command line.
@@ -100,17 +91,6 @@ struct SimOutcome {
     edge_error_deg: Option<f64>,
 }
 
-/// The diagram a motion's prediction comes from (as `query` picks it).
-pub fn predicting_diagram(m: suregrasp_sim::Motion) -> DiagramKind {
-    match m {
-        suregrasp_sim::Motion::Push => DiagramKind::PushStability,
-        suregrasp_sim::Motion::Squeeze => DiagramKind::SqueezeGrasp,
-        suregrasp_sim::Motion::Offset => DiagramKind::OffsetGrasp,
-        suregrasp_sim::Motion::Offset2 => DiagramKind::OffsetGraspPlane2,
-        suregrasp_sim::Motion::PushGrasp => DiagramKind::PushGrasp,
-    }
-}
-
 #[derive(Serialize)]
 struct SimReport<'a> {
     motion: &'static str,
@@ -136,8 +116,8 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     let delta = check_angle("--delta", a.delta)?;
     let mu = check_mu(a.mu)?;
     let table_mu = check_coefficient("--table-mu", a.table_mu)?.unwrap_or(DEFAULT_TABLE_MU);
-    let motion = sim_motion(a.motion);
-    let push = motion == suregrasp_sim::Motion::Push;
+    let motion = a.motion;
+    let push = motion == Motion::Push;
     if push && a.delay.is_some() {
         return Err(bad(
             "--delay applies only to two-finger motions (offset, offset2)".into(),
@@ -180,12 +160,11 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     )
     .map_err(sim_error)?;
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let kind = predicting_diagram(motion);
-    let diagram: Diagram = diagrams(&part)
-        .into_iter()
-        .find(|d| d.kind == kind)
-        .expect("every kind is computed");
-    let mut prediction = query(&part, &diagram, motion.name(), phi, delta);
+    // The prediction: the query answer for the same move (the nominal analysis).
+    let analysis =
+        Analysis::new(&part, &Spec::nominal(&part)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let diagram: Diagram = analysis.diagram(motion.diagram_kind());
+    let mut prediction = analysis.query(motion, Move { delta, phi });
     // Both repeat the question as given (phi was reduced modulo 360 only for computing).
     prediction.phi = a.phi;
     let label = match diagram.locate(delta, phi) {
@@ -197,9 +176,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
         phi: a.phi,
         delta,
         delay_mm: match motion {
-            suregrasp_sim::Motion::Offset | suregrasp_sim::Motion::Offset2 => {
-                Some(a.delay.unwrap_or(0.0))
-            }
+            Motion::Offset | Motion::Offset2 => Some(a.delay.unwrap_or(0.0)),
             _ => None,
         },
         mu: part.mu(),
@@ -236,13 +213,7 @@ fn escape(s: &str) -> String {
 /// Snapshots of the part (outlines, COF) and the fingers' faces over the move, in the table
 /// frame (millimetres, y up), the last one bold: finger 1 under the part, finger 2 (two-finger
 /// motions, once it is there) over it.
-pub fn snapshots_svg(
-    part: &Part,
-    r: &MoveResult,
-    motion: suregrasp_sim::Motion,
-    phi: f64,
-    delta: f64,
-) -> String {
+pub fn snapshots_svg(part: &Part, r: &MoveResult, motion: Motion, phi: f64, delta: f64) -> String {
     let scale = r.trajectory.scale_m_per_unit * 1000.0; // mm per part unit
     let local: Vec<[f64; 2]> = part
         .vertices()

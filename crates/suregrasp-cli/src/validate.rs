@@ -4,8 +4,9 @@
 //! prediction; print one set of tables per diagram (Markdown), and optionally the whole report
 //! as JSON.
 
-use crate::commands::{bad, check_mu, load_part, same_file};
+use crate::commands::same_file;
 use crate::output::{write_file, Out};
+use crate::request::{bad, check_mu, load_part};
 use crate::simulate::check_coefficient;
 use anyhow::{Context, Result};
 use clap::Args;

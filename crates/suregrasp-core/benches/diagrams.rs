@@ -5,11 +5,12 @@
 //! Run: `cargo bench -p suregrasp-core --bench diagrams`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::{Rng, SeedableRng};
+use suregrasp_core::analysis::{Analysis, Spec};
 use suregrasp_core::grasp::{
     offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram,
-    squeeze_grasp_with, Analysis,
+    squeeze_grasp_with, Ingredients,
 };
-use suregrasp_core::plan::{plan, plan_with_uncertainty};
+use suregrasp_core::plan::plan;
 use suregrasp_core::uncertainty::Uncertainty;
 use suregrasp_core::{part::Part, push::push_stability};
 
@@ -48,7 +49,7 @@ fn all(c: &mut Criterion) {
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
             b.iter(|| {
-                let a = Analysis::new(p);
+                let a = Ingredients::new(p);
                 (
                     seek_avoidance_diagram(p),
                     offset_grasp_with(p, &a),
@@ -81,7 +82,9 @@ fn plans(c: &mut Criterion) {
             g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
                 b.iter(|| {
                     if uncertain {
-                        plan_with_uncertainty(std::hint::black_box(p), &u)
+                        Analysis::new(std::hint::black_box(p), &Spec::under(u))
+                            .unwrap()
+                            .plan()
                     } else {
                         plan(std::hint::black_box(p))
                     }

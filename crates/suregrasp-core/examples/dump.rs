@@ -48,7 +48,7 @@ fn main() {
         println!("== {}", d.kind.name());
         for r in &d.regions {
             println!(
-                "{:?} final {:.2} area {:.1}",
+                "{:?} final {:?} area {:.1}",
                 r.label,
                 r.final_phi,
                 r.region.area()

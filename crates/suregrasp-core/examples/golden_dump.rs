@@ -11,9 +11,10 @@
 use rand::{Rng, SeedableRng};
 use serde_json::{json, Value};
 use std::io::Write;
+use suregrasp_core::analysis::{Analysis, Spec};
 use suregrasp_core::diagram::{Diagram, Label, Location};
 use suregrasp_core::part::Part;
-use suregrasp_core::plan::{plan, plan_with_uncertainty, Plan};
+use suregrasp_core::plan::{plan, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
 
 fn round(v: f64, step: f64) -> Value {
@@ -35,7 +36,7 @@ fn diagram(d: &Diagram) -> Value {
         .map(|r| {
             json!({
                 "label": label(r.label),
-                "final_phi": round(r.final_phi, 1e-6),
+                "final_phi": round(r.final_phi.unwrap_or(f64::NAN), 1e-6),
                 "area": round(r.region.area(), 1e-6),
             })
         })
@@ -73,8 +74,8 @@ fn plan_value(p: &Plan) -> Value {
                 "type": kind,
                 "label": label(c.label),
                 "final_phi": round(c.final_phi, 1e-6),
-                "phi": round(c.phi, 1e-4),
-                "delta": round(c.delta, 1e-4),
+                "phi": round(c.mv.phi, 1e-4),
+                "delta": round(c.mv.delta, 1e-4),
                 "margin": round(c.margin_deg, 1e-6),
                 "area": round(c.area_deg2, 1e-6),
             })
@@ -85,6 +86,10 @@ fn plan_value(p: &Plan) -> Value {
         .as_ref()
         .map(|r| json!({"type": r.kind, "label": label(r.candidate.label), "why": r.why}));
     json!({"ranking": cands, "recommended": rec})
+}
+
+fn under(p: &Part, u: &Uncertainty) -> Plan {
+    Analysis::new(p, &Spec::under(*u)).unwrap().plan()
 }
 
 fn random_part(rng: &mut rand::rngs::StdRng, i: usize) -> Option<Part> {
@@ -177,11 +182,8 @@ fn main() {
         };
         for (mode, pl) in [
             ("nominal", plan(p)),
-            (
-                "figure3",
-                plan_with_uncertainty(&p.with_mu(0.15).unwrap(), &fig3),
-            ),
-            ("small", plan_with_uncertainty(p, &tiny)),
+            ("figure3", under(&p.with_mu(0.15).unwrap(), &fig3)),
+            ("small", under(p, &tiny)),
         ] {
             let v = json!({
                 "part": p.name(),

@@ -13,7 +13,7 @@
 //! # Examples
 //!
 //! ```
-//! use suregrasp_core::{part::Part, contact_pairs::{contact_pairs, Feature}};
+//! use suregrasp_core::{part::Part, contact_pairs::contact_pairs, feature::Feature};
 //! let (rect, _) = Part::new("rect", &[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None, 0.25).unwrap();
 //! let pairs = contact_pairs(&rect);
 //! // A rectangle: 4 (E-E) points (each edge against its opposite) and 4 (V-V) intervals.
@@ -23,19 +23,11 @@
 //! assert_eq!(pairs[0].plane2, Feature::Edge(2));
 //! ```
 
+use crate::feature::Feature;
 use crate::numeric::{norm360, ANGLE_TOL_DEG};
 use crate::part::Part;
 use crate::push::bands;
 use serde::Serialize;
-
-/// A feature of the part, 0-based in the paper's numbering.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-pub enum Feature {
-    /// Vertex `V_{i+1}`.
-    Vertex(usize),
-    /// Edge `e_{k+1}`.
-    Edge(usize),
-}
 
 /// Two features touched at once, plane #1's first, over a range of plane #1 orientations.
 #[derive(Copy, Clone, Debug, PartialEq, Serialize)]

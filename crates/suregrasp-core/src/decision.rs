@@ -27,7 +27,7 @@
 //! assert!(q.balance > 0.0 && q.balance < 1.0);
 //! ```
 
-use crate::contact_pairs::Feature;
+use crate::feature::Feature;
 use crate::part::Part;
 use crate::squeeze::Seek;
 use serde::Serialize;

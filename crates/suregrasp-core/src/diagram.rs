@@ -17,7 +17,7 @@
 //! assert_eq!(d.locate(190.0, 0.0), Location::Outside);
 //! ```
 
-use crate::contact_pairs::Feature;
+use crate::feature::Feature;
 use crate::numeric::{norm360, ANGLE_TOL_DEG};
 use crate::region::Region;
 use serde::Serialize;
@@ -41,6 +41,44 @@ pub enum DiagramKind {
 }
 
 impl DiagramKind {
+    /// Every diagram, in the paper's order (and the order plans list them).
+    pub const ALL: [DiagramKind; 6] = [
+        DiagramKind::PushStability,
+        DiagramKind::SeekAvoidance,
+        DiagramKind::OffsetGrasp,
+        DiagramKind::OffsetGraspPlane2,
+        DiagramKind::SqueezeGrasp,
+        DiagramKind::PushGrasp,
+    ];
+
+    /// The kind called `name` ([`DiagramKind::name`]).
+    pub fn from_name(name: &str) -> Option<DiagramKind> {
+        DiagramKind::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// What the diagram shows, in a line (with the paper's figure).
+    pub fn about(self) -> &'static str {
+        match self {
+            DiagramKind::PushStability => "one plane pushing the part (Brost's Figure 23)",
+            DiagramKind::SeekAvoidance => {
+                "both planes touching at once: seek lines, avoidance regions, basins (Figure 42)"
+            }
+            DiagramKind::OffsetGrasp => "plane #1 touches first, then squeezes (Figure 44b)",
+            DiagramKind::OffsetGraspPlane2 => {
+                "plane #2 touches first, in plane #1's coordinates (Figure 45b)"
+            }
+            DiagramKind::SqueezeGrasp => "either plane may touch first (Figure 46)",
+            DiagramKind::PushGrasp => {
+                "plane #1 pushes until the part settles, then plane #2 closes (Figure 58)"
+            }
+        }
+    }
+
+    /// `true` for the diagrams of two-finger motions (all but push-stability).
+    pub fn is_squeezing(self) -> bool {
+        self != DiagramKind::PushStability
+    }
+
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -81,14 +119,37 @@ pub enum Label {
     },
 }
 
+/// The paper's name of a label: `e2`, `rolls`, `(e1,V3)` (plane #1's feature first), `wedged
+/// (V1,V2)`.
+impl std::fmt::Display for Label {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Label::Edge { edge } => write!(f, "{}", Feature::Edge(*edge)),
+            Label::Rolls => f.write_str("rolls"),
+            Label::Grasp { plane1, plane2 } => write!(f, "({plane1},{plane2})"),
+            Label::Wedged { plane1, plane2 } => write!(f, "wedged ({plane1},{plane2})"),
+        }
+    }
+}
+
+/// A move: the motion direction and the plane orientation, degrees (the paper's `(delta,
+/// phi)`, the diagrams' axes).
+#[derive(Copy, Clone, Debug, PartialEq, Serialize)]
+pub struct Move {
+    /// Motion direction, counter-clockwise from the plane, `0 < delta < 180`.
+    pub delta: f64,
+    /// Plane orientation, clockwise from `e1`.
+    pub phi: f64,
+}
+
 /// A region with its label.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LabelledRegion {
     /// The outcome of every move inside.
     pub label: Label,
-    /// Orientation phi at the end of the move (`xi_k` for an edge), degrees; NaN when the part
-    /// rolls.
-    pub final_phi: f64,
+    /// Orientation phi at the end of the move (`xi_k` for an edge), degrees; `None` when the
+    /// part rolls or wedges.
+    pub final_phi: Option<f64>,
     /// The exact region.
     pub region: Region,
 }

@@ -24,7 +24,7 @@
 //! # Examples
 //!
 //! ```
-//! use suregrasp_core::{part::Part, grasp::squeeze_grasp, diagram::{Label, Location}, contact_pairs::Feature};
+//! use suregrasp_core::{part::Part, grasp::squeeze_grasp, diagram::{Label, Location}, feature::Feature};
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
 //! let d = squeeze_grasp(&tri);
 //! // Squeezing straight with plane #1 near e1 grasps e1 against V3 (Figure 2).
@@ -33,22 +33,21 @@
 //! ```
 
 use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
-use crate::numeric::norm360;
+use crate::numeric::{norm360, FrictionAngles};
 use crate::part::Part;
 use crate::push::{push_stability_regions, PushRegion};
 use crate::region::Region;
 use crate::squeeze::{seek_avoidance_robust, Seek, SeekAvoidance};
 
-// Untouchable edges (Section VII) are honoured through `Analysis::forbidden`: the push regions
-// are cut in `Analysis::avoiding`, the squeeze stretches here, and under a friction interval
+// Untouchable edges (Section VII) are honoured through `Ingredients::forbidden`: the push regions
+// are cut in `Ingredients::avoiding`, the squeeze stretches here, and under a friction interval
 // every walk of `crate::outcomes` fails where it reaches one.
 
-/// Everything the combined diagrams are built from, computed once.
-pub struct Analysis {
-    /// Lowest friction angle, degrees.
-    pub alpha_lo: f64,
-    /// Highest friction angle (equal to `alpha_lo` for one friction value).
-    pub alpha_hi: f64,
+/// Everything the combined diagrams are built from, computed once (the top-level request is
+/// [`crate::analysis::Analysis`]).
+pub struct Ingredients {
+    /// The friction angles, degrees.
+    pub friction: FrictionAngles,
     /// The push-stability diagram (plane #1), guaranteed for the whole friction interval.
     pub push: Diagram,
     /// Its edge regions, each unwrapped around its edge-flat line.
@@ -64,26 +63,25 @@ pub struct Analysis {
     pub forbidden: Vec<f64>,
 }
 
-impl Analysis {
+impl Ingredients {
     /// Analyse `part` at its friction coefficient.
-    pub fn new(part: &Part) -> Analysis {
-        Analysis::robust(part, part.alpha(), part.alpha())
+    pub fn new(part: &Part) -> Ingredients {
+        Ingredients::robust(part, FrictionAngles::fixed(part.alpha()))
     }
 
-    /// Analyse `part` for every friction angle in `[alpha_lo, alpha_hi]` (degrees, the
-    /// coefficient fixed during a motion): robust push flow and squeeze basins, and every
-    /// combined diagram built from it holds for the whole interval ([`crate::outcomes`]).
-    pub fn robust(part: &Part, alpha_lo: f64, alpha_hi: f64) -> Analysis {
-        let (push, push_regions) = push_stability_regions(part, alpha_lo, alpha_hi);
-        let squeeze = seek_avoidance_robust(part, alpha_lo, alpha_hi);
-        let squeeze_lo = if alpha_lo == alpha_hi {
+    /// Analyse `part` for every friction angle of `friction` (degrees, the coefficient fixed
+    /// during a motion): robust push flow and squeeze basins, and every combined diagram built
+    /// from it holds for the whole interval ([`crate::outcomes`]).
+    pub fn robust(part: &Part, friction: FrictionAngles) -> Ingredients {
+        let (push, push_regions) = push_stability_regions(part, friction);
+        let squeeze = seek_avoidance_robust(part, friction);
+        let squeeze_lo = if friction.is_fixed() {
             squeeze.clone()
         } else {
-            seek_avoidance_robust(part, alpha_lo, alpha_lo)
+            seek_avoidance_robust(part, FrictionAngles::fixed(friction.lo))
         };
-        Analysis {
-            alpha_lo,
-            alpha_hi,
+        Ingredients {
+            friction,
             push,
             push_regions,
             squeeze,
@@ -94,14 +92,14 @@ impl Analysis {
 
     /// `true` when the friction is an interval of positive width.
     pub fn is_interval(&self) -> bool {
-        self.alpha_lo != self.alpha_hi
+        !self.friction.is_fixed()
     }
 
     /// The same analysis with edges `avoid` (0-based) untouchable: no move may lie a finger
     /// flat on them while pushing, while squeezing, or in the final grasp. (A finger touching
     /// only an end vertex of such an edge is allowed.) Push regions are cut where the push
     /// would pass such an edge-flat orientation; combined regions also where the squeeze would.
-    pub fn avoiding(mut self, part: &Part, avoid: &[usize]) -> Analysis {
+    pub fn avoiding(mut self, part: &Part, avoid: &[usize]) -> Ingredients {
         if avoid.is_empty() {
             return self;
         }
@@ -124,7 +122,7 @@ impl Analysis {
             .iter()
             .map(|r| LabelledRegion {
                 label: Label::Edge { edge: r.edge },
-                final_phi: r.xi,
+                final_phi: Some(r.xi),
                 region: Region::new(r.traps.clone()),
             })
             .filter(|r| !r.region.is_empty())
@@ -179,11 +177,11 @@ fn seek_lines(sa: &SeekAvoidance) -> Vec<Boundary> {
 /// The seek/avoidance diagram (Figure 42): basins as horizontal bands labelled with their
 /// grasp, avoidance regions labelled [`Label::Wedged`].
 pub fn seek_avoidance_diagram(part: &Part) -> Diagram {
-    seek_avoidance_diagram_with(part, &Analysis::new(part))
+    seek_avoidance_diagram_with(part, &Ingredients::new(part))
 }
 
 /// [`seek_avoidance_diagram`] from a precomputed analysis.
-pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
+pub fn seek_avoidance_diagram_with(part: &Part, a: &Ingredients) -> Diagram {
     let sa = &a.squeeze;
     let band = |lo: f64, hi: f64| Region::band(0.0, 180.0, lo, hi);
     let mut regions: Vec<LabelledRegion> = sa
@@ -197,7 +195,7 @@ pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
             let (flo, fhi) = free_interval(&a.forbidden, seek_phi)?;
             Some(LabelledRegion {
                 label: grasp_label(s),
-                final_phi: norm360(s.phi),
+                final_phi: Some(norm360(s.phi)),
                 region: band(b.lo.max(flo), b.hi.min(fhi)),
             })
         })
@@ -213,7 +211,7 @@ pub fn seek_avoidance_diagram_with(part: &Part, a: &Analysis) -> Diagram {
                     plane1: a.pair.plane1,
                     plane2: a.pair.plane2,
                 },
-                final_phi: f64::NAN,
+                final_phi: None,
                 region: band(lo, hi),
             });
             lines.extend([lo, hi].into_iter().filter(|&p| p != a.lo && p != a.hi));
@@ -247,7 +245,7 @@ fn merge_by_seek(sa: &SeekAvoidance, pieces: Vec<(usize, Region)>) -> Vec<Labell
             let refs: Vec<&Region> = rs.iter().collect();
             LabelledRegion {
                 label: grasp_label(&sa.seeks[s]),
-                final_phi: norm360(sa.seeks[s].phi),
+                final_phi: Some(norm360(sa.seeks[s].phi)),
                 region: Region::union(&refs),
             }
         })
@@ -258,7 +256,7 @@ fn merge_by_seek(sa: &SeekAvoidance, pieces: Vec<(usize, Region)>) -> Vec<Labell
 /// Per seek line, the plane #1-first region: each edge's push region clipped, in its own
 /// branch, to the basin around its edge-flat line (a trajectory runs from the start to `xi` in
 /// that branch); under a friction interval, [`crate::outcomes::offset_grasp`].
-fn offset_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
+fn offset_pieces(part: &Part, a: &Ingredients) -> Vec<(usize, Region)> {
     if a.is_interval() {
         return crate::outcomes::offset_grasp(part, a);
     }
@@ -280,11 +278,11 @@ fn offset_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
 
 /// The offset-grasp diagram, plane #1 touching first (Figure 44b).
 pub fn offset_grasp(part: &Part) -> Diagram {
-    offset_grasp_with(part, &Analysis::new(part))
+    offset_grasp_with(part, &Ingredients::new(part))
 }
 
 /// [`offset_grasp`] from a precomputed analysis.
-pub fn offset_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+pub fn offset_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
     let regions = merge_by_seek(&a.squeeze, offset_pieces(part, a));
     Diagram::from_regions(
         DiagramKind::OffsetGrasp,
@@ -319,7 +317,7 @@ fn swapped_seeks(sa: &SeekAvoidance) -> Vec<Option<usize>> {
 
 /// Per seek line (plane #1 coordinates), the plane #2-first region: the plane #1-first region
 /// of the swapped grasp, seen from plane #1 (Figure 45).
-fn offset2_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
+fn offset2_pieces(part: &Part, a: &Ingredients) -> Vec<(usize, Region)> {
     let swapped = swapped_seeks(&a.squeeze);
     offset_pieces(part, a)
         .into_iter()
@@ -330,11 +328,11 @@ fn offset2_pieces(part: &Part, a: &Analysis) -> Vec<(usize, Region)> {
 /// The offset-grasp diagram with plane #2 touching first, in plane #1's coordinates (Figure
 /// 45b).
 pub fn offset_grasp_plane2(part: &Part) -> Diagram {
-    offset_grasp_plane2_with(part, &Analysis::new(part))
+    offset_grasp_plane2_with(part, &Ingredients::new(part))
 }
 
 /// [`offset_grasp_plane2`] from a precomputed analysis.
-pub fn offset_grasp_plane2_with(part: &Part, a: &Analysis) -> Diagram {
+pub fn offset_grasp_plane2_with(part: &Part, a: &Ingredients) -> Diagram {
     let regions = merge_by_seek(&a.squeeze, offset2_pieces(part, a));
     Diagram::from_regions(
         DiagramKind::OffsetGraspPlane2,
@@ -346,11 +344,11 @@ pub fn offset_grasp_plane2_with(part: &Part, a: &Analysis) -> Diagram {
 
 /// The squeeze-grasp diagram (Figure 46): moves guaranteed whichever plane touches first.
 pub fn squeeze_grasp(part: &Part) -> Diagram {
-    squeeze_grasp_with(part, &Analysis::new(part))
+    squeeze_grasp_with(part, &Ingredients::new(part))
 }
 
 /// [`squeeze_grasp`] from a precomputed analysis.
-pub fn squeeze_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+pub fn squeeze_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
     let sa = &a.squeeze;
     let one = merge_by_seek(sa, offset_pieces(part, a));
     let two = merge_by_seek(sa, offset2_pieces(part, a));
@@ -377,14 +375,14 @@ pub fn squeeze_grasp_with(part: &Part, a: &Analysis) -> Diagram {
 
 /// The push-grasp diagram (Figure 58): push until settled, then squeeze.
 pub fn push_grasp(part: &Part) -> Diagram {
-    push_grasp_with(part, &Analysis::new(part))
+    push_grasp_with(part, &Ingredients::new(part))
 }
 
 /// [`push_grasp`] from a precomputed analysis: each edge's push region labelled with the seek
 /// line squeezing from its edge-flat line reaches, merged by label (the divergent line between
 /// two regions of one label is no boundary); under a friction interval,
 /// [`crate::outcomes::push_grasp`].
-pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
+pub fn push_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
     let sa = &a.squeeze;
     let pieces = if a.is_interval() {
         crate::outcomes::push_grasp(part, a)
@@ -403,7 +401,12 @@ pub fn push_grasp_with(part: &Part, a: &Analysis) -> Diagram {
         pieces
     };
     let regions = merge_by_seek(sa, pieces);
-    Diagram::from_regions(DiagramKind::PushGrasp, part.alpha(), regions, Vec::new())
+    Diagram::from_regions(
+        DiagramKind::PushGrasp,
+        part.alpha(),
+        regions,
+        seek_lines(sa),
+    )
 }
 
 #[cfg(test)]
@@ -415,7 +418,7 @@ mod tests {
     #[test]
     fn squeeze_grasp_is_inside_both_offset_diagrams() {
         let p = triangle();
-        let a = Analysis::new(&p);
+        let a = Ingredients::new(&p);
         let s = squeeze_grasp_with(&p, &a);
         let o1 = offset_grasp_with(&p, &a);
         let o2 = offset_grasp_plane2_with(&p, &a);
@@ -430,7 +433,7 @@ mod tests {
     #[test]
     fn push_grasp_covers_only_settling_pushes() {
         let p = triangle();
-        let a = Analysis::new(&p);
+        let a = Ingredients::new(&p);
         let pg = push_grasp_with(&p, &a);
         let total: f64 = pg.regions.iter().map(|r| r.region.area()).sum();
         assert!(total <= 180.0 * 360.0 + 1e-6);

@@ -6,10 +6,13 @@
 //!
 //! | module | what | paper |
 //! |---|---|---|
-//! | [`numeric`] | orientation predicate, angle normalisation, named tolerances | — |
+//! | [`analysis`] | one request: a part and a spec (friction, bounds, untouchable edges); its diagrams, plan, answers | — |
+//! | [`numeric`] | orientation predicate, angle normalisation, named tolerances, friction angles | — |
 //! | [`part`] | the part, renumbered to the paper's convention | Section II, Figure 6 |
-//! | [`region`] | exact regions as vertical-sided trapezoids | — |
-//! | [`diagram`] | labelled regions, boundaries, point location, margins | Figures 18, 23 |
+//! | [`feature`] | vertices and edges in the paper's names | Figure 6 |
+//! | [`region`] | exact regions of the `(delta, phi)` cylinder as canonical vertical-sided trapezoids; exact best move | — |
+//! | [`diagram`] | diagram kinds, labels, moves, labelled regions, boundaries, point location, margins | Figures 18, 23 |
+//! | [`motion`] | the motions and the diagram answering for each | — |
 //! | [`push`] | one-plane pushing: bands, rotation boundaries, push-stability diagram (also under a friction interval) | Section III, Figures 10-24, 63 |
 //! | [`contact_pairs`] | features the two squeezing planes touch at once | Section IV, Figures 30-33 |
 //! | [`squeeze`] | wedging, seek lines, avoidance regions, squeeze basins | Section IV, Figures 34-43 |
@@ -27,18 +30,21 @@
 //! # Example
 //!
 //! ```
-//! use suregrasp_core::{part::Part, push::push_stability, report::query_push};
+//! use suregrasp_core::{analysis::{Analysis, Spec}, diagram::Move, motion::Motion, part::Part};
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
-//! let diagram = push_stability(&tri);
-//! let q = query_push(&tri, &diagram, 230.0, 45.0);
+//! let a = Analysis::new(&tri, &Spec::nominal(&tri)).unwrap();
+//! let q = a.query(Motion::Push, Move { delta: 45.0, phi: 230.0 });
 //! assert!(q.guaranteed);
 //! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(2)); // settles on e2
 //! ```
 
+pub mod analysis;
 pub mod contact_pairs;
 pub mod decision;
 pub mod diagram;
+pub mod feature;
 pub mod grasp;
+pub mod motion;
 pub mod numeric;
 pub mod outcomes;
 pub mod part;

@@ -120,6 +120,38 @@ pub fn friction_angle(mu: f64) -> f64 {
     mu.atan().to_degrees()
 }
 
+/// The friction angles (degrees) of an interval of friction coefficients: the coefficient is
+/// unknown, anywhere in the interval, but fixed during a motion (Section VI). `lo == hi` for
+/// one known coefficient.
+#[derive(Copy, Clone, Debug, PartialEq, serde::Serialize)]
+pub struct FrictionAngles {
+    /// The lowest friction angle.
+    pub lo: f64,
+    /// The highest.
+    pub hi: f64,
+}
+
+impl FrictionAngles {
+    /// One known friction angle.
+    pub fn fixed(alpha: f64) -> FrictionAngles {
+        FrictionAngles {
+            lo: alpha,
+            hi: alpha,
+        }
+    }
+    /// The angles of the coefficients `[mu_min, mu_max]`.
+    pub fn of_mu(mu_min: f64, mu_max: f64) -> FrictionAngles {
+        FrictionAngles {
+            lo: friction_angle(mu_min),
+            hi: friction_angle(mu_max),
+        }
+    }
+    /// `true` for one friction value.
+    pub fn is_fixed(self) -> bool {
+        self.lo == self.hi
+    }
+}
+
 /// The unit vector at clockwise angle `theta` (degrees) from `base` (any non-zero vector).
 pub fn rotate_cw(base: [f64; 2], theta: f64) -> [f64; 2] {
     let (s, c) = (-theta.to_radians()).sin_cos();

@@ -1,6 +1,10 @@
 //! The part: a convex polygon with a centre of friction (COF) and a finger-part friction
 //! coefficient, renumbered to the paper's convention (Section II, "Notation", Figure 6).
 //!
+//! (Over 600 lines: the part's construction is one pipeline of checks, each with its error and
+//! the field it blames; the self-crossing sweep and the tests are already apart, in
+//! `part/crossing.rs` and `part/tests.rs`.)
+//!
 //! * Vertices counter-clockwise; edge `e_i` runs from `V_i` to `V_{i+1}` (so `V_i` is the
 //!   clockwise end of `e_i`); `e_1` is the longest edge (ties: the edge whose start vertex has
 //!   the lowest input index).
@@ -275,10 +279,12 @@ impl Part {
             let (kx, ky) = key(*p);
             let dup = (-1..=1).any(|dx| {
                 (-1..=1).any(|dy| {
-                    grid.get(&(kx + dx, ky + dy)).is_some_and(|v| {
-                        v.iter()
-                            .any(|&j| dist(outline[j], *p) <= DUPLICATE_REL_TOL * diameter)
-                    })
+                    // (Saturating: a key cast from a huge quotient saturates at the i64 range.)
+                    grid.get(&(kx.saturating_add(dx), ky.saturating_add(dy)))
+                        .is_some_and(|v| {
+                            v.iter()
+                                .any(|&j| dist(outline[j], *p) <= DUPLICATE_REL_TOL * diameter)
+                        })
                 })
             });
             if dup {

@@ -22,10 +22,10 @@
 //! its rank within its type and across all types, and [`Plan::recommended`] is the first
 //! across all types, with the reason in words.
 //!
-//! **Untouchable edges** ([`plan_with`]): every diagram is built from
-//! [`crate::grasp::Analysis::avoiding`], so no move lies a finger flat on an avoided edge while
-//! pushing, squeezing or in the final grasp; under uncertainty the robust analysis is cut the
-//! same way before erosion.
+//! **Untouchable edges** ([`Spec::avoid`]): every diagram is built from
+//! [`crate::grasp::Ingredients::avoiding`], so no move lies a finger flat on an avoided edge
+//! while pushing, squeezing or in the final grasp; under uncertainty the robust analysis is cut
+//! the same way before erosion.
 //!
 //! # Examples
 //!
@@ -38,16 +38,15 @@
 //! assert!(squeeze.candidates.iter().all(|c| c.margin_deg > 10.0));
 //! ```
 //!
-//! Under bounded uncertainty ([`plan_with_uncertainty`]) the diagrams are the guaranteed ones
-//! ([`crate::uncertainty::guaranteed_with`], one robust analysis for all of them) and a
-//! candidate's margin is the uncertainty the move absorbs *beyond* the given one:
+//! Under bounded uncertainty ([`Analysis`] with a [`Spec`]) the diagrams are the guaranteed
+//! ones and a candidate's margin is the uncertainty the move absorbs *beyond* the given one:
 //!
 //! ```
-//! use suregrasp_core::{part::Part, plan::plan_with_uncertainty, uncertainty::Uncertainty};
+//! use suregrasp_core::{part::Part, analysis::{Analysis, Spec}, uncertainty::Uncertainty};
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
 //! // The paper's Figure 3 setting.
 //! let u = Uncertainty { mu_min: 0.15, mu_max: 0.35, phi: 5.0, ori: 50.0, delta: 5.0 };
-//! let p = plan_with_uncertainty(&tri, &u);
+//! let p = Analysis::new(&tri, &Spec::under(u)).unwrap().plan();
 //! let squeeze = p.grasp_types.iter().find(|g| g.kind == "squeeze-grasp").unwrap();
 //! let best = &squeeze.candidates[0];
 //! let [d, phi] = best.tolerated(&u);
@@ -59,26 +58,26 @@
 //! untouchable the triangle has no guaranteed grasp at all (every grasp holds e1):
 //!
 //! ```
-//! use suregrasp_core::{part::Part, plan::plan_with, uncertainty::Uncertainty};
-//! use suregrasp_core::{contact_pairs::Feature, diagram::Label};
+//! use suregrasp_core::{part::Part, analysis::{Analysis, Spec}};
+//! use suregrasp_core::{feature::Feature, diagram::Label};
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
-//! let exact = Uncertainty::exact(tri.mu());
-//! let p = plan_with(&tri, &exact, &[1]).unwrap();
+//! let avoiding = |k: usize| Analysis::new(&tri, &Spec { avoid: vec![k], ..Spec::nominal(&tri) });
+//! let p = avoiding(1).unwrap().plan();
 //! let best = p.recommended.as_ref().unwrap();
 //! let Label::Grasp { plane1, plane2 } = best.candidate.label else { panic!() };
 //! assert!(plane1 != Feature::Edge(1) && plane2 != Feature::Edge(1));
 //! assert_eq!(best.candidate.overall_rank, 1);
-//! assert!(plan_with(&tri, &exact, &[0]).unwrap().recommended.is_none());
-//! assert!(plan_with(&tri, &exact, &[3]).is_err()); // no e4
+//! assert!(avoiding(0).unwrap().plan().recommended.is_none());
+//! assert!(avoiding(3).is_err()); // no e4
 //! ```
 
+use crate::analysis::{Analysis, Spec};
 use crate::decision::{compare, decide, quality, Decider, Quality, MARGIN_STEP_DEG};
-use crate::diagram::DiagramKind;
-use crate::diagram::{Diagram, Label};
-use crate::grasp::Analysis;
+use crate::diagram::{Diagram, DiagramKind, Label, Move};
+use crate::grasp::Ingredients;
 use crate::numeric::{norm180, norm360};
 use crate::part::Part;
-use crate::uncertainty::{analysis, guaranteed_with, Uncertainty};
+use crate::uncertainty::Uncertainty;
 use serde::Serialize;
 
 /// The best move for one final grasp of one grasp type.
@@ -90,10 +89,8 @@ pub struct Candidate {
     pub final_phi: f64,
     /// Area of the region of moves reaching it, square degrees.
     pub area_deg2: f64,
-    /// The chosen move: plane orientation phi (degrees, `[0, 360)`).
-    pub phi: f64,
-    /// The chosen move: motion direction delta (degrees).
-    pub delta: f64,
+    /// The chosen move (phi in `[0, 360)`).
+    pub mv: Move,
     /// Max-norm margin of the chosen move, degrees.
     pub margin_deg: f64,
     /// Firmness and balance of the final grasp ([`crate::decision::quality`], for the lowest
@@ -171,7 +168,7 @@ impl Plan {
     }
 }
 
-/// An edge given to [`plan_with`] that the part does not have.
+/// An untouchable edge ([`Spec::avoid`]) that the part does not have.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("the part has no edge e{} (its edges are e1 to e{edges})", edge + 1)]
 pub struct NoSuchEdge {
@@ -181,44 +178,32 @@ pub struct NoSuchEdge {
     pub edges: usize,
 }
 
-/// A grasp in the paper's 1-based labels, e.g. `(e1,V3)`.
-fn label_name(label: Label) -> String {
-    let f = |x: crate::contact_pairs::Feature| match x {
-        crate::contact_pairs::Feature::Edge(k) => format!("e{}", k + 1),
-        crate::contact_pairs::Feature::Vertex(i) => format!("V{}", i + 1),
-    };
-    match label {
-        Label::Grasp { plane1, plane2 } | Label::Wedged { plane1, plane2 } => {
-            format!("({},{})", f(plane1), f(plane2))
-        }
-        Label::Edge { edge } => format!("e{}", edge + 1),
-        Label::Rolls => "rolls".into(),
-    }
-}
-
 /// The grasp regions of `d` as candidates (unranked), with the quality of each grasp.
-fn candidates(part: &Part, d: &Diagram, a: &Analysis, alpha_lo: f64) -> Vec<Candidate> {
+fn candidates(part: &Part, d: &Diagram, a: &Ingredients, alpha_lo: f64) -> Vec<Candidate> {
     d.regions
         .iter()
         .filter(|r| matches!(r.label, Label::Grasp { .. }))
         .filter_map(|r| {
-            let best = r.region.best_move(r.final_phi)?;
             // Every grasp region is labelled from one seek line of this analysis (its pair,
             // at its final phi); a region without one would have no grasp to rate, and is
             // left out rather than ranked on a made-up quality.
+            let final_phi = r.final_phi?;
+            let best = r.region.best_move(final_phi)?;
             let seek = a.squeeze.seeks.iter().find(|s| {
                 Label::Grasp {
                     plane1: s.pair.plane1,
                     plane2: s.pair.plane2,
                 } == r.label
-                    && norm180(s.phi - r.final_phi).abs() <= 1e-6
+                    && norm180(s.phi - final_phi).abs() <= 1e-6
             })?;
             Some(Candidate {
                 label: r.label,
-                final_phi: r.final_phi,
+                final_phi,
                 area_deg2: r.region.area(),
-                phi: norm360(best.phi),
-                delta: best.delta,
+                mv: Move {
+                    delta: best.delta,
+                    phi: norm360(best.phi),
+                },
                 margin_deg: best.margin,
                 quality: quality(part, seek, alpha_lo),
                 rank: 0,
@@ -270,11 +255,10 @@ fn why(kind: &str, best: &Candidate, next: Option<(&str, &Candidate)>) -> String
     let Some((nkind, n)) = next else {
         return format!(
             "the only guaranteed grasp: {kind} {}, margin {:.2} deg",
-            label_name(best.label),
-            best.margin_deg
+            best.label, best.margin_deg
         );
     };
-    let other = format!("{nkind} {}", label_name(n.label));
+    let other = format!("{nkind} {}", n.label);
     let (q, nq) = (best.quality, n.quality);
     let tie = format!(
         "margin {:.2} deg, in the same {MARGIN_STEP_DEG} deg step as the next, {other} ({:.2} deg), so",
@@ -304,83 +288,49 @@ fn why(kind: &str, best: &Candidate, next: Option<(&str, &Candidate)>) -> String
     }
 }
 
-/// Every diagram from the analysis `a` (eroded by `u`) and the ranked candidates.
-fn build(part: &Part, u: &Uncertainty, a: &Analysis, avoided: Vec<usize>) -> Plan {
-    let g = |kind| guaranteed_with(part, kind, u, a);
-    let push = g(DiagramKind::PushStability);
-    let seek = g(DiagramKind::SeekAvoidance);
-    let offset = g(DiagramKind::OffsetGrasp);
-    let offset2 = g(DiagramKind::OffsetGraspPlane2);
-    let squeeze = g(DiagramKind::SqueezeGrasp);
-    let push_grasp = g(DiagramKind::PushGrasp);
-    let alpha_lo = u.alphas().0;
-    let mut grasp_types: Vec<GraspTypePlan> = [&squeeze, &offset, &offset2, &push_grasp]
+/// The plan of an analysis: every diagram, the candidates of each grasp type, the ranking.
+pub(crate) fn plan_of(a: &Analysis) -> Plan {
+    let part = a.part();
+    let diagrams = a.diagrams();
+    let alpha_lo = a.spec().uncertainty.angles().lo;
+    let mut grasp_types: Vec<GraspTypePlan> = diagrams
         .iter()
+        .filter(|d| GRASP_TYPES.contains(&d.kind))
         .map(|d| GraspTypePlan {
             kind: d.kind.name(),
-            candidates: candidates(part, d, a, alpha_lo),
+            candidates: candidates(part, d, a.ingredients(), alpha_lo),
         })
         .collect();
+    grasp_types.sort_by_key(|g| {
+        GRASP_TYPES
+            .iter()
+            .position(|k| k.name() == g.kind)
+            .unwrap_or(usize::MAX)
+    });
     let recommended = rank(&mut grasp_types);
     Plan {
-        diagrams: vec![push, seek, offset, offset2, squeeze, push_grasp],
+        diagrams,
         grasp_types,
-        avoided,
+        avoided: a.avoided().to_vec(),
         recommended,
     }
 }
 
-/// Plan `part` under the uncertainty `u` with the edges `avoid` (0-based, any order, repeats
-/// allowed) untouchable: no move of any diagram lies a finger flat on one of them while
-/// pushing, squeezing or in the final grasp ([`crate::grasp::Analysis::avoiding`], applied to
-/// the robust analysis before erosion). With `avoid` empty this is [`plan_with_uncertainty`]
-/// (and, with `u == Uncertainty::exact(part.mu())`, [`plan`]). `u` should be valid
-/// ([`Uncertainty::validate`]).
-///
-/// # Errors
-///
-/// [`NoSuchEdge`] for an edge index the part does not have.
-pub fn plan_with(part: &Part, u: &Uncertainty, avoid: &[usize]) -> Result<Plan, NoSuchEdge> {
-    if let Some(&edge) = avoid.iter().find(|&&k| k >= part.len()) {
-        return Err(NoSuchEdge {
-            edge,
-            edges: part.len(),
-        });
-    }
-    let mut avoided = avoid.to_vec();
-    avoided.sort_unstable();
-    avoided.dedup();
-    // The nominal analysis when there is no uncertainty: the same diagrams as the robust one
-    // for a point interval (tested), computed the plain way.
-    let a = if *u == Uncertainty::exact(part.mu()) {
-        Analysis::new(part)
-    } else {
-        analysis(part, u)
-    };
-    let a = a.avoiding(part, &avoided);
-    Ok(build(part, u, &a, avoided))
-}
+/// The grasp types a plan ranks, in the order a complete tie keeps: squeeze first (it needs no
+/// control of which finger touches first), then offset (plane #1, plane #2), push-grasp.
+pub const GRASP_TYPES: [DiagramKind; 4] = [
+    DiagramKind::SqueezeGrasp,
+    DiagramKind::OffsetGrasp,
+    DiagramKind::OffsetGraspPlane2,
+    DiagramKind::PushGrasp,
+];
 
-/// Every diagram of `part` guaranteed under `u` (the friction interval by one robust analysis
-/// shared by all of them, the pose and direction errors by erosion:
-/// [`crate::uncertainty::guaranteed_with`]) and the best move of each grasp in its guaranteed
-/// region. A candidate's `margin_deg` is then the extra uncertainty the move absorbs beyond
-/// `u` ([`Candidate::tolerated`]); its `area_deg2` is the guaranteed region's.
-///
-/// `u` should be valid ([`Uncertainty::validate`]); with `u == Uncertainty::exact(part.mu())`
-/// the result equals [`plan`]'s.
-pub fn plan_with_uncertainty(part: &Part, u: &Uncertainty) -> Plan {
-    build(part, u, &analysis(part, u), Vec::new())
-}
-
-/// Compute every diagram of `part` and the best move of each grasp.
+/// The plan of `part` at its friction coefficient, without uncertainty (a one-line
+/// convenience for [`Analysis::plan`]).
 pub fn plan(part: &Part) -> Plan {
-    build(
-        part,
-        &Uncertainty::exact(part.mu()),
-        &Analysis::new(part),
-        Vec::new(),
-    )
+    Analysis::new(part, &Spec::nominal(part))
+        .expect("the nominal spec is valid")
+        .plan()
 }
 
 #[cfg(test)]
@@ -389,16 +339,16 @@ mod tests {
     use crate::fixtures::triangle;
     use crate::uncertainty::guaranteed;
 
+    fn under(p: &Part, u: Uncertainty) -> Plan {
+        Analysis::new(p, &Spec::under(u)).unwrap().plan()
+    }
+
     #[test]
     fn exact_uncertainty_plans_like_the_nominal_plan() {
         let p = triangle();
         let nominal = plan(&p);
-        let robust = plan_with_uncertainty(&p, &Uncertainty::exact(p.mu()));
-        // (Compared as text: wedged regions have a NaN final phi, which is never `==`.)
-        assert_eq!(
-            format!("{:?}", nominal.diagrams),
-            format!("{:?}", robust.diagrams)
-        );
+        let robust = under(&p, Uncertainty::exact(p.mu()));
+        assert_eq!(nominal.diagrams, robust.diagrams);
         assert_eq!(nominal.grasp_types, robust.grasp_types);
     }
 
@@ -412,22 +362,18 @@ mod tests {
             ori: 50.0,
             delta: 5.0,
         };
-        let pl = plan_with_uncertainty(&p, &u);
+        let pl = under(&p, u);
         let kinds: Vec<&str> = pl.diagrams.iter().map(|d| d.kind.name()).collect();
         assert_eq!(
             kinds,
-            [
-                "push-stability",
-                "seek-avoidance",
-                "offset-grasp",
-                "offset-grasp-plane2",
-                "squeeze-grasp",
-                "push-grasp"
-            ]
+            DiagramKind::ALL
+                .iter()
+                .map(|k| k.name())
+                .collect::<Vec<_>>()
         );
         for d in &pl.diagrams {
-            let alone = guaranteed(&p, d.kind, &u);
-            assert_eq!(format!("{d:?}"), format!("{alone:?}"), "{:?}", d.kind);
+            let alone = guaranteed(&p.with_mu(0.15).unwrap(), d.kind, &u);
+            assert_eq!(d, &alone, "{:?}", d.kind);
         }
         // Both squeeze grasps of the triangle survive (Figure 3), each best move inside its
         // guaranteed region with its rectangle grown by the margin inside the robust region.
@@ -438,7 +384,7 @@ mod tests {
         for c in &sq.candidates {
             assert!(c.margin_deg > 0.0);
             let r = d.regions.iter().find(|r| r.label == c.label).unwrap();
-            assert!((r.region.margin(c.delta, c.phi) - c.margin_deg).abs() < 1e-9);
+            assert!((r.region.margin(c.mv.delta, c.mv.phi) - c.margin_deg).abs() < 1e-9);
             assert_eq!(c.tolerated(&u), [5.0 + c.margin_deg, 55.0 + c.margin_deg]);
         }
         // Uncertainty never adds guaranteed area.

@@ -7,18 +7,20 @@
 //! # Examples
 //!
 //! ```
-//! use suregrasp_core::{part::Part, push::push_stability, report::{DiagramReport, query_push}};
+//! use suregrasp_core::{part::Part, push::push_stability, report::{DiagramReport, query}};
+//! use suregrasp_core::{diagram::Move, motion::Motion};
 //! let (p, _) = Part::new("sq", &[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, 0.25).unwrap();
 //! let d = push_stability(&p);
 //! let json = serde_json::to_value(DiagramReport::new(&p, &d)).unwrap();
 //! assert_eq!(json["kind"], "push-stability");
-//! let q = query_push(&p, &d, 10.0, 90.0);
+//! let q = query(&p, &d, Motion::Push, Move { delta: 90.0, phi: 10.0 });
 //! assert!(q.guaranteed);
 //! assert_eq!(q.outcome.unwrap().plane1.unwrap().edge(), Some(1));
 //! ```
 
-use crate::contact_pairs::Feature;
-use crate::diagram::{Boundary, Diagram, Label, Location};
+use crate::diagram::{Boundary, Diagram, Label, Location, Move};
+use crate::feature::Feature;
+use crate::motion::Motion;
 use crate::part::Part;
 use serde::Serialize;
 
@@ -219,7 +221,7 @@ impl DiagramReport {
                 .iter()
                 .map(|r| RegionReport {
                     label: LabelReport::new(part, r.label),
-                    final_phi: r.final_phi.is_finite().then_some(r.final_phi),
+                    final_phi: r.final_phi,
                     area_deg2: r.region.area(),
                     polygons: r.region.polygons(),
                     holes: r.region.holes(),
@@ -265,20 +267,11 @@ pub struct QueryReport {
     pub margin_deg: f64,
 }
 
-/// Answer a push query on a computed push-stability diagram.
-pub fn query_push(part: &Part, diagram: &Diagram, phi: f64, delta: f64) -> QueryReport {
-    query(part, diagram, "push", phi, delta)
-}
-
-/// Answer a query for `motion` (`push`, `squeeze`, `offset`, `offset2`, `push-grasp`) on the
-/// diagram that describes it.
-pub fn query(
-    part: &Part,
-    diagram: &Diagram,
-    motion: &'static str,
-    phi: f64,
-    delta: f64,
-) -> QueryReport {
+/// Answer a query for `motion` at `mv` on the diagram that describes it
+/// ([`Motion::diagram_kind`]).
+pub fn query(part: &Part, diagram: &Diagram, motion: Motion, mv: Move) -> QueryReport {
+    let Move { delta, phi } = mv;
+    let motion = motion.name();
     let mut q = QueryReport {
         motion,
         phi,
@@ -296,14 +289,14 @@ pub fn query(
             Label::Rolls => q.rolls = true,
             Label::Edge { edge } => {
                 q.outcome = Some(OutcomeReport {
-                    final_phi: r.final_phi,
+                    final_phi: r.final_phi.unwrap_or(f64::NAN),
                     plane1: Some(FeatureRef::edge_of(part, edge)),
                     plane2: None,
                 })
             }
             Label::Grasp { plane1, plane2 } => {
                 q.outcome = Some(OutcomeReport {
-                    final_phi: r.final_phi,
+                    final_phi: r.final_phi.unwrap_or(f64::NAN),
                     plane1: Some(FeatureRef::of(part, plane1)),
                     plane2: Some(FeatureRef::of(part, plane2)),
                 })
@@ -372,8 +365,8 @@ impl CandidateReport {
             label: LabelReport::new(part, c.label),
             final_phi: c.final_phi,
             area_deg2: c.area_deg2,
-            phi: c.phi,
-            delta: c.delta,
+            phi: c.mv.phi,
+            delta: c.mv.delta,
             margin_deg: c.margin_deg,
             firmness_deg: c.quality.firmness_deg,
             balance: c.quality.balance,
@@ -459,4 +452,36 @@ impl PlanReport {
             }),
         }
     }
+}
+
+/// A label in the paper's names with the user's input indices, as the command line's text
+/// prints it: `(e1,V3) [e1 = input 0-1, V3 = input 2]`, `e2 (input 1-2)`, `rolls`.
+pub fn describe_label(part: &Part, label: Label) -> String {
+    let f = |x: Feature| match FeatureRef::of(part, x) {
+        FeatureRef::Edge { edge, input } => format!("e{edge} = input {}-{}", input[0], input[1]),
+        FeatureRef::Vertex { vertex, input } => format!("V{vertex} = input {input}"),
+    };
+    match label {
+        Label::Grasp { plane1, plane2 } => {
+            format!("{label} [{}, {}]", f(plane1), f(plane2))
+        }
+        Label::Wedged { plane1, plane2 } => {
+            format!("({plane1},{plane2}) [{}, {}]", f(plane1), f(plane2))
+        }
+        Label::Edge { edge } => describe_edges(part, &[edge]),
+        Label::Rolls => label.to_string(),
+    }
+}
+
+/// Edges (0-based) in the paper's names with their input indices: `e1 (input 0-1), e3 (input
+/// 2-0)`.
+pub fn describe_edges(part: &Part, edges: &[usize]) -> String {
+    edges
+        .iter()
+        .map(|&k| {
+            let [i, j] = part.edge_input(k);
+            format!("{} (input {i}-{j})", Feature::Edge(k))
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -49,12 +49,12 @@
 //! assert!(!d.regions.is_empty()); // guaranteed squeeze moves remain
 //! ```
 
-use crate::diagram::{Diagram, DiagramKind, LabelledRegion};
+use crate::diagram::{BoundaryKind, Diagram, DiagramKind, LabelledRegion};
 use crate::grasp::{
     offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram_with,
-    squeeze_grasp_with, Analysis,
+    squeeze_grasp_with, Ingredients,
 };
-use crate::numeric::friction_angle;
+use crate::numeric::{friction_angle, FrictionAngles};
 use crate::part::Part;
 use serde::Serialize;
 
@@ -156,25 +156,82 @@ impl Uncertainty {
         Ok(())
     }
 
-    /// Friction angles `[alpha_lo, alpha_hi]`, degrees.
-    pub fn alphas(&self) -> (f64, f64) {
-        (friction_angle(self.mu_min), friction_angle(self.mu_max))
+    /// The friction angles of the coefficient interval, degrees.
+    pub fn angles(&self) -> FrictionAngles {
+        FrictionAngles::of_mu(self.mu_min, self.mu_max)
+    }
+
+    /// `true` for one known friction coefficient and no bounds.
+    pub fn is_exact(&self) -> bool {
+        *self == Uncertainty::exact(self.mu_min)
+    }
+
+    /// The friction in words: `mu 0.25` or `mu 0.15 to 0.35`.
+    pub fn friction_words(&self) -> String {
+        if self.mu_min == self.mu_max {
+            format!("mu {}", self.mu_min)
+        } else {
+            format!("mu {} to {}", self.mu_min, self.mu_max)
+        }
+    }
+
+    /// The friction with its angles: `mu 0.25 (friction angle 14.036 deg)`, or for an interval
+    /// `mu 0.15 to 0.35 (friction angle 8.531 to 19.290 deg)`.
+    pub fn friction_with_angles(&self) -> String {
+        if self.mu_min == self.mu_max {
+            format!(
+                "mu {} (friction angle {:.3} deg)",
+                self.mu_min,
+                friction_angle(self.mu_min)
+            )
+        } else {
+            format!(
+                "mu {} to {} (friction angle {:.3} to {:.3} deg)",
+                self.mu_min,
+                self.mu_max,
+                friction_angle(self.mu_min),
+                friction_angle(self.mu_max)
+            )
+        }
+    }
+
+    /// The bounds in words: `+-5 deg in delta, +-5 deg gripper and +-50 deg part orientation
+    /// (+-55 deg in phi)`.
+    pub fn bounds_words(&self) -> String {
+        format!(
+            "+-{} deg in delta, +-{} deg gripper and +-{} deg part orientation (+-{} deg in phi)",
+            self.delta,
+            self.phi,
+            self.ori,
+            self.phi_total()
+        )
     }
 }
 
-/// The robust analysis (friction interval) of `part` under `u`.
-pub fn analysis(part: &Part, u: &Uncertainty) -> Analysis {
-    let (lo, hi) = u.alphas();
-    Analysis::robust(part, lo, hi)
+/// `mu 0.15 to 0.35, +-5 deg in delta, +-5 deg gripper and +-50 deg part orientation (+-55 deg
+/// in phi)`: every message and summary names an uncertainty this way.
+impl std::fmt::Display for Uncertainty {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}, {}", self.friction_words(), self.bounds_words())
+    }
 }
 
-/// The diagram of `kind` holding only the moves guaranteed under `u`.
+/// The diagram of `kind` guaranteed under `u` (a one-line convenience for
+/// [`crate::analysis::Analysis::diagram`] with nothing untouchable).
 pub fn guaranteed(part: &Part, kind: DiagramKind, u: &Uncertainty) -> Diagram {
-    guaranteed_with(part, kind, u, &analysis(part, u))
+    crate::analysis::Analysis::new(part, &crate::analysis::Spec::under(*u))
+        .expect("a valid uncertainty")
+        .diagram(kind)
 }
 
-/// [`guaranteed`] from a precomputed robust analysis.
-pub fn guaranteed_with(part: &Part, kind: DiagramKind, u: &Uncertainty, a: &Analysis) -> Diagram {
+/// The diagram of `kind` from the ingredients `a` (robust for `u`'s friction interval, cut
+/// for untouchable edges), eroded by `u`'s rectangle.
+pub(crate) fn guaranteed_from(
+    part: &Part,
+    kind: DiagramKind,
+    u: &Uncertainty,
+    a: &Ingredients,
+) -> Diagram {
     let d = match kind {
         DiagramKind::PushStability => a.push.clone(),
         DiagramKind::SeekAvoidance => seek_avoidance_diagram_with(part, a),
@@ -186,11 +243,18 @@ pub fn guaranteed_with(part: &Part, kind: DiagramKind, u: &Uncertainty, a: &Anal
     erode(d, u)
 }
 
-/// Erode every region of `d` by the uncertainty rectangle of `u`.
+/// Erode every region of `d` by the uncertainty rectangle of `u`. The outlines are the eroded
+/// regions'; the seek lines (where the grasps are) are kept.
 pub fn erode(d: Diagram, u: &Uncertainty) -> Diagram {
     if u.delta == 0.0 && u.phi_total() == 0.0 {
         return d;
     }
+    let seeks = d
+        .boundaries
+        .iter()
+        .filter(|b| b.kind == BoundaryKind::Seek)
+        .copied()
+        .collect();
     let regions: Vec<LabelledRegion> = d
         .regions
         .into_iter()
@@ -200,7 +264,7 @@ pub fn erode(d: Diagram, u: &Uncertainty) -> Diagram {
         })
         .filter(|r| !r.region.is_empty())
         .collect();
-    Diagram::from_regions(d.kind, d.alpha, regions, Vec::new())
+    Diagram::from_regions(d.kind, d.alpha, regions, seeks)
 }
 
 #[cfg(test)]

@@ -4,10 +4,11 @@
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::{Rng, SeedableRng};
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Label, Location};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::grasp::{
-    offset_grasp_with, push_grasp_with, seek_avoidance_diagram_with, squeeze_grasp_with, Analysis,
+    offset_grasp_with, push_grasp_with, seek_avoidance_diagram_with, squeeze_grasp_with,
+    Ingredients,
 };
 use suregrasp_core::numeric::norm360;
 use suregrasp_oracle::{simulate_push, PushResult};
@@ -36,7 +37,7 @@ proptest! {
     #[test]
     fn guaranteed_pushes_never_lie_flat_on_an_avoided_edge(part in random_part(3..10, 0.0..0.8), k in 0usize..10, seed in any::<u64>()) {
         let k = k % part.len();
-        let a = Analysis::new(&part).avoiding(&part, &[k]);
+        let a = Ingredients::new(&part).avoiding(&part, &[k]);
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         for _ in 0..150 {
             let (delta, phi) = (rng.random_range(0.5..179.5), rng.random_range(0.0..360.0));
@@ -58,7 +59,7 @@ proptest! {
     #[test]
     fn no_combined_region_grasps_an_avoided_edge(part in random_part(3..10, 0.0..0.8), k in 0usize..10) {
         let k = k % part.len();
-        let a = Analysis::new(&part).avoiding(&part, &[k]);
+        let a = Ingredients::new(&part).avoiding(&part, &[k]);
         for d in [
             seek_avoidance_diagram_with(&part, &a),
             offset_grasp_with(&part, &a),
@@ -73,8 +74,8 @@ proptest! {
             }
         }
         // Avoiding nothing changes nothing.
-        let none = Analysis::new(&part).avoiding(&part, &[]);
-        prop_assert_eq!(squeeze_grasp_with(&part, &none), squeeze_grasp_with(&part, &Analysis::new(&part)));
+        let none = Ingredients::new(&part).avoiding(&part, &[]);
+        prop_assert_eq!(squeeze_grasp_with(&part, &none), squeeze_grasp_with(&part, &Ingredients::new(&part)));
     }
 }
 
@@ -83,7 +84,7 @@ proptest! {
 #[test]
 fn triangle_with_e1_untouchable_has_no_squeeze_grasp() {
     let t = triangle();
-    let a = Analysis::new(&t).avoiding(&t, &[0]);
+    let a = Ingredients::new(&t).avoiding(&t, &[0]);
     assert!(squeeze_grasp_with(&t, &a).regions.is_empty());
     assert!(a
         .push

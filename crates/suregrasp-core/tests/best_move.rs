@@ -12,12 +12,12 @@ use suregrasp_core::diagram::DiagramKind;
 use suregrasp_core::diagram::Label;
 use suregrasp_core::grasp::{push_grasp, squeeze_grasp};
 use suregrasp_core::part::Part;
-use suregrasp_core::plan::{plan, plan_with_uncertainty};
+use suregrasp_core::plan::plan;
 use suregrasp_core::region::{linf_to_segment, Region, Trapezoid};
 use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
 
 mod common;
-use common::random_part;
+use common::{plan_under, random_part};
 
 /// Max-norm distance from `p` to the convex trapezoid `t` (0 inside).
 fn linf_to_trapezoid(p: [f64; 2], t: &Trapezoid) -> f64 {
@@ -157,7 +157,7 @@ proptest! {
         prop_assume!((0..part.len()).all(|e| (part.xi(e) - moved.xi(e)).abs() < 1e-6));
         let (a, b) = if uncertain {
             let u = Uncertainty { mu_max: part.mu() + 0.1, phi: 2.0, ori: 3.0, delta: 2.0, ..Uncertainty::exact(part.mu()) };
-            (plan_with_uncertainty(&part, &u), plan_with_uncertainty(&moved, &u))
+            (plan_under(&part, &u), plan_under(&moved, &u))
         } else {
             (plan(&part), plan(&moved))
         };
@@ -166,9 +166,9 @@ proptest! {
         for ((ka, x), (kb, y)) in ra.iter().zip(&rb) {
             prop_assert_eq!(ka, kb);
             prop_assert_eq!(x.label, y.label);
-            let dphi = ((x.phi - y.phi + 180.0).rem_euclid(360.0) - 180.0).abs();
-            prop_assert!(dphi < 1e-6 && (x.delta - y.delta).abs() < 1e-6 && (x.margin_deg - y.margin_deg).abs() < 1e-6,
-                "{} {:?}: ({}, {}) margin {} vs ({}, {}) margin {}", ka, x.label, x.delta, x.phi, x.margin_deg, y.delta, y.phi, y.margin_deg);
+            let dphi = ((x.mv.phi - y.mv.phi + 180.0).rem_euclid(360.0) - 180.0).abs();
+            prop_assert!(dphi < 1e-6 && (x.mv.delta - y.mv.delta).abs() < 1e-6 && (x.margin_deg - y.margin_deg).abs() < 1e-6,
+                "{} {:?}: ({}, {}) margin {} vs ({}, {}) margin {}", ka, x.label, x.mv.delta, x.mv.phi, x.margin_deg, y.mv.delta, y.mv.phi, y.margin_deg);
         }
         let name = |p: &suregrasp_core::plan::Plan| p.recommended.as_ref().map(|r| (r.kind, r.candidate.label, r.why.clone()));
         prop_assert_eq!(name(&a), name(&b));
@@ -198,8 +198,8 @@ fn right_triangle_push_grasp_best_move_is_the_best() {
         .iter()
         .find(|c| {
             matches!(c.label, Label::Grasp { plane1, plane2 }
-            if plane1 == suregrasp_core::contact_pairs::Feature::Edge(1)
-                && plane2 == suregrasp_core::contact_pairs::Feature::Vertex(0))
+            if plane1 == suregrasp_core::feature::Feature::Edge(1)
+                && plane2 == suregrasp_core::feature::Feature::Vertex(0))
         })
         .expect("the (e2,V1) push-grasp");
     assert!(c.margin_deg >= 34.83, "{c:?}");

@@ -8,12 +8,12 @@ use proptest::test_runner::{Config, FileFailurePersistence};
 use suregrasp_core::diagram::Diagram;
 use suregrasp_core::numeric::ANGLE_TOL_DEG;
 use suregrasp_core::part::Part;
-use suregrasp_core::plan::{plan, plan_with_uncertainty};
+use suregrasp_core::plan::plan;
 use suregrasp_core::region::Region;
 use suregrasp_core::uncertainty::Uncertainty;
 
 mod common;
-use common::random_part;
+use common::{plan_under, random_part};
 
 fn signed_area(r: &[[f64; 2]]) -> f64 {
     let n = r.len();
@@ -144,7 +144,7 @@ proptest! {
     #[test]
     fn every_region_is_canonical(part in random_part(3..9, 0.0..1.0), w in 0.0f64..0.3, b in 0.0f64..6.0) {
         let u = Uncertainty { mu_max: part.mu() + w, phi: b, ori: b, delta: b, ..Uncertainty::exact(part.mu()) };
-        for p in [plan(&part), plan_with_uncertainty(&part, &u)] {
+        for p in [plan(&part), plan_under(&part, &u)] {
             for d in &p.diagrams {
                 for lr in &d.regions {
                     check_region(d, &lr.region)?;

@@ -6,15 +6,16 @@
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::{Rng, SeedableRng};
-use suregrasp_core::diagram::{Diagram, Location};
+use suregrasp_core::diagram::{Diagram, Location, Move};
+use suregrasp_core::motion::Motion;
 use suregrasp_core::numeric::friction_angle;
 use suregrasp_core::part::Part;
-use suregrasp_core::plan::{plan, plan_with_uncertainty, Plan};
+use suregrasp_core::plan::{plan, Plan};
 use suregrasp_core::report::query;
 use suregrasp_core::uncertainty::Uncertainty;
 
 mod common;
-use common::{random_part, triangle};
+use common::{plan_under, random_part, triangle};
 
 /// Every region of `a` has a region of the same label in `b` that differs from it by a thin
 /// sliver only, and margins at random moves agree.
@@ -107,7 +108,7 @@ proptest! {
     fn a_tiny_friction_interval_is_the_fixed_friction(part in random_part(3..9, 0.0..1.0), seed in any::<u64>()) {
         let nominal = plan(&part);
         let u = Uncertainty { mu_max: part.mu() + 1e-9, ..Uncertainty::exact(part.mu()) };
-        let tiny = plan_with_uncertainty(&part, &u);
+        let tiny = plan_under(&part, &u);
         // 1e-9 in mu is at most 6e-8 degrees of friction angle.
         for (a, b) in nominal.diagrams.iter().zip(&tiny.diagrams) {
             same_diagram(a, b, 1e-6, seed)?;
@@ -119,7 +120,7 @@ proptest! {
     fn tiny_orientation_and_direction_bounds_are_no_bounds(part in random_part(3..9, 0.0..1.0), seed in any::<u64>()) {
         let nominal = plan(&part);
         let u = Uncertainty { phi: 1e-9, ori: 1e-9, delta: 1e-9, ..Uncertainty::exact(part.mu()) };
-        let tiny = plan_with_uncertainty(&part, &u);
+        let tiny = plan_under(&part, &u);
         for (a, b) in nominal.diagrams.iter().zip(&tiny.diagrams) {
             same_diagram(a, b, 1e-6, seed)?;
         }
@@ -140,14 +141,21 @@ proptest! {
         prop_assume!(labels(&p_lo) == labels(&p_hi));
         let dalpha = friction_angle(hi) - friction_angle(lo);
         let u = Uncertainty { mu_min: lo, mu_max: hi, ..Uncertainty::exact(lo) };
-        let widened = plan_with_uncertainty(&part, &u);
+        let widened = plan_under(&part, &u);
         for (kind, c) in p_lo.ranked() {
-            let at = |p: &Plan| p.diagrams.iter().find(|d| d.kind.name() == kind).unwrap().margin(c.delta, c.phi);
+            let at = |p: &Plan| p.diagrams.iter().find(|d| d.kind.name() == kind).unwrap().margin(c.mv.delta, c.mv.phi);
+            // The move must reach the same grasp at the far end too (else a threshold lies
+            // between, and nothing is claimed).
+            let d_hi = p_hi.diagrams.iter().find(|d| d.kind.name() == kind).unwrap();
+            match d_hi.locate(c.mv.delta, c.mv.phi) {
+                Location::Inside(i) if d_hi.regions[i].label == c.label => {}
+                _ => continue,
+            }
             let ends = c.margin_deg.min(at(&p_hi));
             let m = at(&widened);
             prop_assert!(m >= ends - 2.0 * dalpha - 1e-9,
                 "{} {:?} at ({}, {}): margin {} at the ends, {} over [{}, {}] (alpha +{})",
-                kind, c.label, c.delta, c.phi, ends, m, lo, hi, dalpha);
+                kind, c.label, c.mv.delta, c.mv.phi, ends, m, lo, hi, dalpha);
         }
     }
 }
@@ -163,7 +171,7 @@ fn triangle_with_a_zero_width_friction_interval_plans_like_fixed_friction() {
         mu_max: 0.2500001,
         ..Uncertainty::exact(0.25)
     };
-    let (nominal, tiny) = (plan(&t), plan_with_uncertainty(&t, &u));
+    let (nominal, tiny) = (plan(&t), plan_under(&t, &u));
     let (rn, rt) = (
         nominal.recommended.as_ref().unwrap(),
         tiny.recommended.as_ref().unwrap(),
@@ -180,7 +188,15 @@ fn triangle_with_a_zero_width_friction_interval_plans_like_fixed_friction() {
         .iter()
         .find(|d| d.kind.name() == "push-grasp")
         .unwrap();
-    let q = query(&t, d, "push-grasp", 180.89517, 60.0);
+    let q = query(
+        &t,
+        d,
+        Motion::PushGrasp,
+        Move {
+            delta: 60.0,
+            phi: 180.89517,
+        },
+    );
     assert!(q.guaranteed, "{q:?}");
     assert!((q.margin_deg - 60.0).abs() < 1e-3, "{q:?}");
     assert!(matches!(d.locate(60.0, 180.89517), Location::Inside(_)));
@@ -201,7 +217,7 @@ fn frictionless_hexagon_under_a_tiny_interval_keeps_its_margins() {
         mu_max: 1e-7,
         ..Uncertainty::exact(0.0)
     };
-    let tiny = plan_with_uncertainty(&hex, &u);
+    let tiny = plan_under(&hex, &u);
     let (a, b) = (nominal.ranked(), tiny.ranked());
     assert_eq!(a.len(), b.len());
     for ((_, x), (_, y)) in a.iter().zip(&b) {

@@ -4,18 +4,18 @@
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use std::cmp::Ordering;
-use suregrasp_core::contact_pairs::Feature as CoreFeature;
 use suregrasp_core::decision::{compare, decide, Decider};
 use suregrasp_core::diagram::{Label, Location};
+use suregrasp_core::feature::Feature as CoreFeature;
 use suregrasp_core::numeric::norm360;
 use suregrasp_core::part::Part;
-use suregrasp_core::plan::{plan, plan_with, plan_with_uncertainty, Plan};
+use suregrasp_core::plan::{plan, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
 use suregrasp_oracle::squeeze::{simulate_squeeze, Delay, Plane, SqueezeResult};
 use suregrasp_oracle::{simulate_push, PushResult};
 
 mod common;
-use common::{feature, random_part, triangle, FIGURE3};
+use common::{feature, plan_under, plan_with, random_part, triangle, FIGURE3};
 
 /// Does the closed stretch of orientations swept from `a` by `turn` degrees hold `f`?
 fn sweeps(a: f64, turn: f64, f: f64) -> bool {
@@ -69,8 +69,8 @@ fn check_against_oracle(part: &Part, p: &Plan, avoid: &[usize]) -> Result<(), Te
         };
         for &first in firsts {
             let (phi, delta) = match first {
-                Plane::One => (c.phi, c.delta),
-                Plane::Two => (c.phi + 180.0, 180.0 - c.delta),
+                Plane::One => (c.mv.phi, c.mv.delta),
+                Plane::Two => (c.mv.phi + 180.0, 180.0 - c.mv.delta),
             };
             if let PushResult::Settled { rotation_deg, .. } =
                 simulate_push(part.vertices(), part.cof(), part.mu(), phi, delta)
@@ -80,8 +80,8 @@ fn check_against_oracle(part: &Part, p: &Plan, avoid: &[usize]) -> Result<(), Te
                         !sweeps(phi, rotation_deg, part.xi(k)),
                         "{} move ({}, {}): the first push from {} turning {} passes e{} at {}",
                         kind,
-                        c.delta,
-                        c.phi,
+                        c.mv.delta,
+                        c.mv.phi,
                         phi,
                         rotation_deg,
                         k + 1,
@@ -95,8 +95,8 @@ fn check_against_oracle(part: &Part, p: &Plan, avoid: &[usize]) -> Result<(), Te
                 part.vertices(),
                 part.cof(),
                 part.mu(),
-                c.phi,
-                c.delta,
+                c.mv.phi,
+                c.mv.delta,
                 first,
                 delay,
             ) {
@@ -110,8 +110,8 @@ fn check_against_oracle(part: &Part, p: &Plan, avoid: &[usize]) -> Result<(), Te
                         (feature(plane1), feature(plane2)),
                         "{} move ({}, {}) {:?} {:?}",
                         kind,
-                        c.delta,
-                        c.phi,
+                        c.mv.delta,
+                        c.mv.phi,
                         first,
                         delay
                     );
@@ -122,7 +122,7 @@ fn check_against_oracle(part: &Part, p: &Plan, avoid: &[usize]) -> Result<(), Te
                 other => {
                     return Err(TestCaseError::fail(format!(
                         "{kind} move ({}, {}) {first:?} {delay:?}: {other:?}, expected {:?}",
-                        c.delta, c.phi, c.label
+                        c.mv.delta, c.mv.phi, c.label
                     )))
                 }
             }
@@ -194,13 +194,13 @@ proptest! {
         let plain = plan(&part);
         for (kind, c) in p.ranked() {
             let d = plain.diagrams.iter().find(|d| d.kind.name() == kind).unwrap();
-            let Location::Inside(i) = d.locate(c.delta, c.phi) else {
-                return Err(TestCaseError::fail(format!("{kind}: ({}, {}) not inside", c.delta, c.phi)));
+            let Location::Inside(i) = d.locate(c.mv.delta, c.mv.phi) else {
+                return Err(TestCaseError::fail(format!("{kind}: ({}, {}) not inside", c.mv.delta, c.mv.phi)));
             };
             prop_assert_eq!(d.regions[i].label, c.label);
-            prop_assert!(d.margin(c.delta, c.phi) >= c.margin_deg - 1e-6,
+            prop_assert!(d.margin(c.mv.delta, c.mv.phi) >= c.margin_deg - 1e-6,
                 "{} {:?} at ({}, {}): margin {} avoiding e{}, {} without",
-                kind, c.label, c.delta, c.phi, c.margin_deg, k + 1, d.margin(c.delta, c.phi));
+                kind, c.label, c.mv.delta, c.mv.phi, c.margin_deg, k + 1, d.margin(c.mv.delta, c.mv.phi));
         }
     }
 
@@ -258,7 +258,7 @@ fn avoided_edges_compose_with_uncertainty() {
     };
     for avoid in [1, 2] {
         let p = plan_with(&t, &u, &[avoid]).unwrap();
-        let plain = plan_with_uncertainty(&t, &u);
+        let plain = plan_under(&t, &u);
         // The squeeze grasps on e1 survive both.
         let sq = &p.grasp_types[0];
         assert_eq!(sq.kind, "squeeze-grasp");
@@ -276,11 +276,11 @@ fn avoided_edges_compose_with_uncertainty() {
                 .iter()
                 .find(|d| d.kind.name() == kind)
                 .unwrap();
-            let Location::Inside(i) = d.locate(c.delta, c.phi) else {
-                panic!("{kind}: ({}, {}) not guaranteed", c.delta, c.phi)
+            let Location::Inside(i) = d.locate(c.mv.delta, c.mv.phi) else {
+                panic!("{kind}: ({}, {}) not guaranteed", c.mv.delta, c.mv.phi)
             };
             assert_eq!(d.regions[i].label, c.label);
-            assert!(d.margin(c.delta, c.phi) >= c.margin_deg - 1e-6);
+            assert!(d.margin(c.mv.delta, c.mv.phi) >= c.margin_deg - 1e-6);
         }
     }
     // Under Figure 3's full uncertainty, avoiding e2 leaves only push-grasps; avoiding e1
@@ -291,10 +291,7 @@ fn avoided_edges_compose_with_uncertainty() {
     assert!(plan_with(&t, &FIGURE3, &[0]).unwrap().recommended.is_none());
     // Avoiding nothing under uncertainty is `plan_with_uncertainty`.
     let none = plan_with(&t, &FIGURE3, &[]).unwrap();
-    assert_eq!(
-        none.grasp_types,
-        plan_with_uncertainty(&t, &FIGURE3).grasp_types
-    );
+    assert_eq!(none.grasp_types, plan_under(&t, &FIGURE3).grasp_types);
 }
 
 #[test]

@@ -128,7 +128,9 @@ fn compare(part: &Part, d: &Diagram, delta: f64, phi: f64) -> Result<(), String>
         ) => {
             e == edge
                 && angle_diff(final_phi, part.xi(edge)).abs() < 1e-6
-                && angle_diff(final_phi, region.final_phi).abs() < 1e-6
+                && region
+                    .final_phi
+                    .is_some_and(|f| angle_diff(final_phi, f).abs() < 1e-6)
         }
         (Label::Rolls, PushResult::Rolls { .. }) => true,
         _ => false,

@@ -306,8 +306,9 @@ proptest! {
                 let k = key(&pa, r.label, &|i| i);
                 let rb = b.regions.iter().find(|s| key(&pb, s.label, &|i| i) == k).unwrap();
                 let mirrored = (360.0 - pa.xi(edge)).rem_euclid(360.0);
-                let diff = (rb.final_phi - mirrored + 180.0).rem_euclid(360.0) - 180.0;
-                prop_assert!(diff.abs() < 1e-9, "final phi {} vs {}", rb.final_phi, mirrored);
+                let f = rb.final_phi.expect("an edge's final phi");
+                let diff = (f - mirrored + 180.0).rem_euclid(360.0) - 180.0;
+                prop_assert!(diff.abs() < 1e-9, "final phi {} vs {}", f, mirrored);
             }
         }
     }

@@ -5,7 +5,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use rand::{Rng, SeedableRng};
 use suregrasp_core::diagram::{Label, Location};
-use suregrasp_core::numeric::friction_angle;
+use suregrasp_core::numeric::{friction_angle, FrictionAngles};
 use suregrasp_core::part::Part;
 use suregrasp_core::push::{push_stability, push_stability_robust};
 use suregrasp_oracle::{simulate_push, PushResult};
@@ -41,7 +41,7 @@ proptest! {
     #[test]
     fn robust_regions_hold_for_every_friction_in_the_interval((part, mu_lo, mu_hi) in part_strategy(), seed in any::<u64>()) {
         let (a_lo, a_hi) = (friction_angle(mu_lo), friction_angle(mu_hi));
-        let d = push_stability_robust(&part, a_lo, a_hi);
+        let d = push_stability_robust(&part, FrictionAngles { lo: a_lo, hi: a_hi });
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         let mus: Vec<f64> = [mu_lo, mu_hi]
             .into_iter()
@@ -67,9 +67,9 @@ proptest! {
     #[test]
     fn robust_regions_shrink_as_the_interval_grows((part, mu_lo, mu_hi) in part_strategy(), seed in any::<u64>()) {
         let (a_lo, a_hi) = (friction_angle(mu_lo), friction_angle(mu_hi));
-        let wide = push_stability_robust(&part, a_lo, a_hi);
+        let wide = push_stability_robust(&part, FrictionAngles { lo: a_lo, hi: a_hi });
         let mid = friction_angle(0.5 * (mu_lo + mu_hi));
-        let narrow = push_stability_robust(&part, mid.min(a_hi), mid.max(a_lo));
+        let narrow = push_stability_robust(&part, FrictionAngles { lo: mid.min(a_hi), hi: mid.max(a_lo) });
         let nominal_lo = push_stability(&part.with_mu(mu_lo).unwrap());
         let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
         for _ in 0..300 {
@@ -98,7 +98,10 @@ fn a_point_interval_is_the_nominal_diagram() {
     )
     .unwrap();
     let a = tri.alpha();
-    assert_eq!(push_stability_robust(&tri, a, a), push_stability(&tri));
+    assert_eq!(
+        push_stability_robust(&tri, FrictionAngles::fixed(a)),
+        push_stability(&tri)
+    );
 }
 
 /// The paper's Figure 3 friction interval (0.15, 0.35) on the example triangle: e2's region
@@ -114,7 +117,7 @@ fn triangle_friction_interval_of_figure_3_keeps_every_edge() {
     )
     .unwrap();
     let nominal = push_stability(&tri);
-    let robust = push_stability_robust(&tri, friction_angle(0.15), friction_angle(0.35));
+    let robust = push_stability_robust(&tri, FrictionAngles::of_mu(0.15, 0.35));
     for k in 0..3 {
         let l = Label::Edge { edge: k };
         let (r, n) = (robust.area_of(l), nominal.area_of(l));
@@ -146,7 +149,7 @@ fn lone_stable_edge_keeps_its_divergent_strip() {
     )
     .unwrap();
     let (lo, hi) = (p.mu(), p.mu() + 0.05);
-    let d = push_stability_robust(&p, friction_angle(lo), friction_angle(hi));
+    let d = push_stability_robust(&p, FrictionAngles::of_mu(lo, hi));
     let e1 = d
         .regions
         .iter()

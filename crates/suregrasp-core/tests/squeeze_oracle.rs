@@ -23,8 +23,8 @@
 
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
-use suregrasp_core::contact_pairs::Feature as CoreFeature;
 use suregrasp_core::diagram::{Diagram, DiagramKind, Label, Location};
+use suregrasp_core::feature::Feature as CoreFeature;
 use suregrasp_core::grasp::{
     offset_grasp, offset_grasp_plane2, push_grasp, seek_avoidance_diagram, squeeze_grasp,
 };
@@ -260,7 +260,7 @@ fn check_regions(part: &Part, d: &Diagram, per_region: usize, seed: u64) -> Resu
                          phi {phi}; oracle with {first:?} first, delay {delay:?} says {got:?}\n{}",
                         d.kind.name(),
                         region.label,
-                        region.final_phi,
+                        region.final_phi.unwrap_or(f64::NAN),
                         d.margin(delta, phi),
                         describe(part)
                     ));
@@ -372,7 +372,7 @@ fn check_near_outlines(
                          phi {phi}; oracle with {first:?} first, delay {delay:?} says {got:?}\n{}",
                         d.kind.name(),
                         region.label,
-                        region.final_phi,
+                        region.final_phi.unwrap_or(f64::NAN),
                         d.margin(delta, phi),
                         describe(part)
                     ));
@@ -565,7 +565,10 @@ fn plane2_diagram_is_the_plane1_diagram_turned_and_reflected() {
     for (part, _) in parts(SEED, PARTS) {
         let (o1, o2) = (offset_grasp(&part), offset_grasp_plane2(&part));
         let at = |d: &Diagram, delta: f64, phi: f64| match d.locate(delta, phi) {
-            Location::Inside(i) => Some((d.regions[i].label, d.regions[i].final_phi)),
+            Location::Inside(i) => Some((
+                d.regions[i].label,
+                d.regions[i].final_phi.unwrap_or(f64::NAN),
+            )),
             _ => None,
         };
         for _ in 0..300 {

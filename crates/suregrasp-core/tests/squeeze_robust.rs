@@ -244,7 +244,7 @@ fn seek_line_at_the_start_of_an_avoidance_region_keeps_its_push_grasp() {
         ..Uncertainty::exact(0.15)
     };
     let d = guaranteed(&p, DiagramKind::PushGrasp, &u);
-    let e6 = suregrasp_core::contact_pairs::Feature::Edge(5);
+    let e6 = suregrasp_core::feature::Feature::Edge(5);
     let r = d
         .regions
         .iter()

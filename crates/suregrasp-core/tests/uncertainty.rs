@@ -125,7 +125,7 @@ fn figure_3_setting_leaves_guaranteed_squeeze_moves() {
         d.regions.iter().map(|r| r.label).collect::<Vec<_>>()
     );
     for r in &d.regions {
-        let b = r.region.best_move(r.final_phi).unwrap();
+        let b = r.region.best_move(r.final_phi.unwrap_or(0.0)).unwrap();
         assert!(b.margin > 1.0, "{:?}: best move {b:?}", r.label);
     }
 }

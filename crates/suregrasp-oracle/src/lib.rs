@@ -1,5 +1,8 @@
 //! # suregrasp-oracle
 //!
+//! (Over 600 lines: the oracle is kept as one self-contained simulator with its tests, so that
+//! its independence from the analysis is easy to audit.)
+//!
 //! A slow, definition-level simulator of one convex part pushed by one infinite planar finger,
 //! written only to check `suregrasp-core`'s exact push-stability diagram; and, in [`squeeze`],
 //! of the part squeezed between two parallel planes after either has pushed it for a while,

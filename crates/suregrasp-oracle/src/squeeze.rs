@@ -1,5 +1,8 @@
 //! # Two planes: squeezing
 //!
+//! (Over 600 lines: like the push oracle, one self-contained simulator of the two-finger rules
+//! with its tests.)
+//!
 //! A slow, definition-level simulator of a convex part grasped between two parallel planes,
 //! written only to check `suregrasp-core`'s squeezing analysis (wedging, seek lines, avoidance
 //! regions, basins, and the offset-grasp, squeeze-grasp and push-grasp diagrams).

@@ -104,10 +104,10 @@ use svg::node::element::{
 };
 use svg::Document;
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{
     Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion,
 };
+use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
 use suregrasp_core::push::bands;
 
@@ -554,7 +554,7 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
                         "e{}: the push ends with e{} (input vertices #{i}-#{j}) flat on the plane, φ = {:.2}°",
                         edge + 1,
                         edge + 1,
-                        r.final_phi
+                        r.final_phi.unwrap_or(f64::NAN)
                     ),
                 )
             }
@@ -580,7 +580,7 @@ fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Group {
                         label_name(r.label),
                         feature_name(plane1),
                         feature_name(plane2),
-                        r.final_phi
+                        r.final_phi.unwrap_or(f64::NAN)
                     ),
                 )
             }

@@ -4,8 +4,8 @@
 
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Title};
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::numeric::rotate_cw;
 use suregrasp_core::part::Part;
 use suregrasp_core::squeeze::seek_avoidance;
@@ -229,7 +229,7 @@ fn grasps(diagram: &Diagram, palette: &Palette) -> Vec<Grasp> {
                 label: r.label,
                 plane1,
                 plane2,
-                phi: r.final_phi,
+                phi: r.final_phi.unwrap_or(f64::NAN),
                 colour: palette.grasp(r.label),
             },
         ));

@@ -726,7 +726,8 @@ fn a_grasp_has_one_colour_in_every_diagram_of_the_part() {
 fn push_grasp_shows_the_seek_lines() {
     let tri = triangle();
     let d = grasp::push_grasp(&tri);
-    assert!(!d.boundaries.iter().any(|b| b.kind == BoundaryKind::Seek));
+    // The core's push-grasp diagram carries its seek lines; the picture draws each once.
+    assert!(d.boundaries.iter().any(|b| b.kind == BoundaryKind::Seek));
     let els = elements(&diagram_svg(&tri, &d));
     let mut ys: Vec<f32> = with_class(&els, "boundary seek")
         .iter()

@@ -209,41 +209,9 @@ impl Friction {
     }
 }
 
-/// The moves of the analysis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Motion {
-    /// One finger pushing.
-    Push,
-    /// Two parallel fingers closing.
-    Squeeze,
-    /// Finger 1 pushes first, for `delay`; then finger 2 closes.
-    Offset,
-    /// Finger 2 pushes first, for `delay`; then finger 1 closes.
-    Offset2,
-    /// Push, then squeeze.
-    PushGrasp,
-}
-
-impl Motion {
-    /// The name used on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            Motion::Push => "push",
-            Motion::Squeeze => "squeeze",
-            Motion::Offset => "offset",
-            Motion::Offset2 => "offset2",
-            Motion::PushGrasp => "push-grasp",
-        }
-    }
-    /// Number of fingers the motion uses.
-    pub fn fingers(self) -> usize {
-        match self {
-            Motion::Push => 1,
-            _ => 2,
-        }
-    }
-}
+/// The moves of the analysis (the core's: one finger pushing, squeezing, offset squeezes
+/// with either finger first, push-grasp).
+pub use suregrasp_core::motion::Motion;
 
 /// One move to simulate: the paper's `(phi, delta)` and, for two-finger motions, the delay
 /// between the fingers' contacts.

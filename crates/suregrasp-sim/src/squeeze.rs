@@ -3,6 +3,9 @@
 //! (finger 2 first) and `push-grasp` (finger 1 pushes until the part settles); then reading
 //! off what each finger touches.
 //!
+//! (Over 600 lines: the two-finger harness, its clamp-and-hold ending and the outcome reading
+//! form one state machine over the simulation steps.)
+//!
 //! **Frames.** As for a push ([`crate::push`]): finger 1 is plane #1, its face direction
 //! `d = +x`, the part above it (normal `+y`), moving in the direction `(cos delta, sin delta)`.
 //! Finger 2 is plane #2: face direction `-x`, the part below it (normal `-y`), moving in

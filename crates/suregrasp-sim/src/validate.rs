@@ -1,6 +1,9 @@
 //! Validation: sample moves across a diagram, simulate each, compare the simulated outcome with
 //! the diagram's prediction.
 //!
+//! (Over 600 lines: sampling, execution and tabulation of one validation run are kept together
+//! because every stratum's sampler and its tally share the diagram-specific rules below.)
+//!
 //! **Sampling** (per diagram, deterministic from the seed). Moves are drawn in three strata:
 //!
 //! * `deep` (60%): uniform over the move rectangle, kept when strictly inside a region with a
@@ -38,8 +41,8 @@ use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, Location};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
 
 /// Margin (degrees) that separates `near` from `deep` moves.
@@ -58,16 +61,10 @@ pub const DELAY_MM: [f64; 2] = [20.0, 60.0];
 /// Every diagram of `part`, in the order validated: push-stability, seek/avoidance,
 /// offset-grasp, offset-grasp-plane2, squeeze-grasp, push-grasp.
 pub fn diagrams(part: &Part) -> Vec<Diagram> {
-    use suregrasp_core::grasp::*;
-    let a = Analysis::new(part);
-    vec![
-        a.push.clone(),
-        seek_avoidance_diagram_with(part, &a),
-        offset_grasp_with(part, &a),
-        offset_grasp_plane2_with(part, &a),
-        squeeze_grasp_with(part, &a),
-        push_grasp_with(part, &a),
-    ]
+    use suregrasp_core::analysis::{Analysis, Spec};
+    Analysis::new(part, &Spec::nominal(part))
+        .expect("the nominal spec is valid")
+        .diagrams()
 }
 
 /// A delay for an offset squeeze ([`DELAY_MM`]).

@@ -7,9 +7,11 @@ use proptest::prelude::*;
 use rand::rngs::StdRng;
 use rand::Rng;
 use std::ops::Range;
-use suregrasp_core::contact_pairs::Feature as CoreFeature;
+use suregrasp_core::analysis::{Analysis, Spec};
 use suregrasp_core::diagram::{Diagram, Label};
+use suregrasp_core::feature::Feature as CoreFeature;
 use suregrasp_core::part::Part;
+use suregrasp_core::plan::{NoSuchEdge, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
 use suregrasp_oracle::squeeze::{Feature, SqueezeResult};
 
@@ -77,7 +79,8 @@ pub fn feature(f: CoreFeature) -> Feature {
 
 /// `true` when the oracle's squeeze outcome is the region's label (and, for a grasp, its final
 /// phi).
-pub fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
+pub fn agrees(label: Label, final_phi: Option<f64>, got: SqueezeResult) -> bool {
+    let final_phi = final_phi.unwrap_or(f64::NAN);
     match (label, got) {
         (
             Label::Grasp { plane1, plane2 },
@@ -149,4 +152,24 @@ pub fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, 
     let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
     let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
     Some((delta, phi.rem_euclid(360.0)))
+}
+
+/// The plan of `part` under `u` (the request API, spelled short for the tests).
+pub fn plan_under(part: &Part, u: &Uncertainty) -> Plan {
+    Analysis::new(part, &Spec::under(*u)).unwrap().plan()
+}
+
+/// The plan of `part` under `u` with the edges `avoid` (0-based) untouchable.
+pub fn plan_with(part: &Part, u: &Uncertainty, avoid: &[usize]) -> Result<Plan, NoSuchEdge> {
+    match Analysis::new(
+        part,
+        &Spec {
+            uncertainty: *u,
+            avoid: avoid.to_vec(),
+        },
+    ) {
+        Ok(a) => Ok(a.plan()),
+        Err(suregrasp_core::analysis::SpecError::NoSuchEdge(e)) => Err(e),
+        Err(e) => panic!("{e}"),
+    }
 }

@@ -1,0 +1,243 @@
+//! The human text of `diagram` and `plan`: summaries, the candidates, the ranking table. Names
+//! come from the core (labels in the paper's names with input indices:
+//! `report::describe_label`; uncertainties: `Uncertainty`'s `Display` and word methods).
+
+use suregrasp_core::analysis::Analysis;
+use suregrasp_core::decision::MARGIN_STEP_DEG;
+use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
+use suregrasp_core::numeric::ANGLE_TOL_DEG;
+use suregrasp_core::part::Part;
+use suregrasp_core::plan::{Candidate, Plan};
+use suregrasp_core::region::Region;
+use suregrasp_core::report::{describe_edges, describe_label};
+use suregrasp_core::uncertainty::Uncertainty;
+
+/// The assumed uncertainty, as the header lines print it.
+fn assumed(u: &Uncertainty) -> String {
+    let mu = if u.mu_min == u.mu_max {
+        format!("mu {}", u.mu_min)
+    } else {
+        format!("mu anywhere in [{}, {}]", u.mu_min, u.mu_max)
+    };
+    format!("assumed uncertainty: {mu}, {}", u.bounds_words())
+}
+
+/// The caption of a guaranteed diagram's drawing.
+pub(crate) fn svg_caption(u: &Uncertainty) -> String {
+    let mu = if u.mu_min == u.mu_max {
+        format!("μ = {}", u.mu_min)
+    } else {
+        format!("μ anywhere in [{}, {}]", u.mu_min, u.mu_max)
+    };
+    format!(
+        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ. Faint: without uncertainty, at μ = {}.",
+        u.delta,
+        u.phi,
+        u.ori,
+        u.phi_total(),
+        0.5 * (u.mu_min + u.mu_max)
+    )
+}
+
+/// The delta intervals a region covers.
+fn delta_ranges(region: &Region) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = Vec::new();
+    for t in region.trapezoids() {
+        match v.last_mut() {
+            Some(last) if t.d0 <= last.1 + ANGLE_TOL_DEG => last.1 = last.1.max(t.d1),
+            _ => v.push((t.d0, t.d1)),
+        }
+    }
+    v
+}
+
+fn it_them(n: usize) -> &'static str {
+    if n == 1 {
+        "it"
+    } else {
+        "them"
+    }
+}
+
+/// The human summary of a diagram of `a`, one string per line.
+pub(crate) fn summary(a: &Analysis, diagram: &Diagram) -> Vec<String> {
+    let (part, u, avoid) = (a.part(), &a.spec().uncertainty, a.avoided());
+    let mut lines = if a.uncertain() {
+        vec![
+            format!(
+                "{}: {} diagram guaranteed under uncertainty, {} edges, {}, {} regions",
+                part.name(),
+                diagram.kind.name(),
+                part.len(),
+                u.friction_with_angles(),
+                diagram.regions.len()
+            ),
+            format!("  {}", assumed(u)),
+        ]
+    } else {
+        vec![format!(
+            "{}: {} diagram, {} edges, {}, {} regions",
+            part.name(),
+            diagram.kind.name(),
+            part.len(),
+            u.friction_with_angles(),
+            diagram.regions.len()
+        )]
+    };
+    if !avoid.is_empty() {
+        let it = it_them(avoid.len());
+        lines.push(if diagram.kind == DiagramKind::PushStability {
+            // The push phase of the grasp diagrams: the second jaw may close at any moment.
+            format!(
+                "  untouchable: {}; no push below turns the part through an orientation where either jaw lies flat on {it}",
+                describe_edges(part, avoid)
+            )
+        } else {
+            format!(
+                "  untouchable: {}; no move below lies a finger flat on {it} while pushing, squeezing or in the final grasp",
+                describe_edges(part, avoid)
+            )
+        });
+    }
+    for r in &diagram.regions {
+        let ranges = delta_ranges(&r.region)
+            .iter()
+            .map(|(a, b)| format!("{a:.3} to {b:.3}"))
+            .collect::<Vec<_>>()
+            .join(" and ");
+        let area = r.region.area();
+        let name = describe_label(part, r.label);
+        let final_phi = r.final_phi.unwrap_or(f64::NAN);
+        lines.push(match r.label {
+            Label::Edge { .. } | Label::Grasp { .. } => {
+                format!("  {name}: final phi {final_phi:.3}, area {area:.3} deg^2, delta {ranges}")
+            }
+            Label::Rolls => format!("  rolls: area {area:.3} deg^2, delta {ranges}"),
+            Label::Wedged { .. } => format!("  {name} (V-V wedge, avoid): area {area:.3} deg^2"),
+        });
+    }
+    lines
+}
+
+/// The plan's lines: the header, each grasp type's candidates, the ranking and the
+/// recommendation.
+pub(crate) fn plan_lines(a: &Analysis, p: &Plan) -> Vec<String> {
+    let (part, u) = (a.part(), &a.spec().uncertainty);
+    let uncertain = a.uncertain();
+    let mut lines = Vec::new();
+    lines.push(format!(
+        "{}: {} edges, {}",
+        part.name(),
+        part.len(),
+        u.friction_with_angles()
+    ));
+    if uncertain {
+        lines.push(format!(
+            "  {}; every move below is guaranteed for all of it",
+            assumed(u)
+        ));
+    }
+    if !p.avoided.is_empty() {
+        lines.push(format!(
+            "  untouchable: {}; no move below lies a finger flat on {} while pushing, squeezing or in the final grasp",
+            describe_edges(part, &p.avoided),
+            it_them(p.avoided.len())
+        ));
+    }
+    for g in &p.grasp_types {
+        if g.candidates.is_empty() {
+            lines.push(format!("  {}: no guaranteed move", g.kind));
+            continue;
+        }
+        lines.push(format!(
+            "  {}: {} reachable grasp(s), best first",
+            g.kind,
+            g.candidates.len()
+        ));
+        for c in &g.candidates {
+            lines.push(candidate_line(part, c, uncertain.then_some(u)));
+        }
+    }
+    lines.extend(ranking_lines(part, p, uncertain));
+    lines
+}
+
+/// The ranking table across grasp types and the recommendation, with the rule in words.
+fn ranking_lines(part: &Part, p: &Plan, uncertain: bool) -> Vec<String> {
+    let ranked = p.ranked();
+    let Some(best) = &p.recommended else {
+        return vec![if p.avoided.is_empty() {
+            "  recommended: none (no grasp type has a guaranteed move)".to_string()
+        } else {
+            format!(
+                "  recommended: none (no grasp type has a guaranteed move avoiding {})",
+                describe_edges(part, &p.avoided)
+            )
+        }];
+    };
+    let margin = if uncertain {
+        "margin beyond the given uncertainty"
+    } else {
+        "margin"
+    };
+    let mut lines = vec![format!(
+        "  ranking, every grasp type: by {margin} (equal within one {MARGIN_STEP_DEG} deg step), then firmness (wedging slack, 90 + alpha - max(lambda, rho), deg), then balance (COF over the grasped edge: 1 centred, 0 over an end)"
+    )];
+    let labels: Vec<String> = ranked
+        .iter()
+        .map(|(_, c)| describe_label(part, c.label))
+        .collect();
+    let lw = labels.iter().map(String::len).max().unwrap_or(0).max(11);
+    let kw = ranked
+        .iter()
+        .map(|(k, _)| k.len())
+        .max()
+        .unwrap_or(0)
+        .max(10);
+    lines.push(format!(
+        "    {:>4}  {:kw$}  {:lw$}  {:>7}  {:>7}  {:>7}  {:>8}  {:>7}",
+        "rank", "grasp type", "final grasp", "phi", "delta", "margin", "firmness", "balance"
+    ));
+    for ((kind, c), label) in ranked.iter().zip(&labels) {
+        lines.push(format!(
+            "    {:>4}  {kind:kw$}  {label:lw$}  {:>7.2}  {:>7.2}  {:>7.2}  {:>8.2}  {:>7.3}",
+            c.overall_rank,
+            c.mv.phi,
+            c.mv.delta,
+            c.margin_deg,
+            c.quality.firmness_deg,
+            c.quality.balance
+        ));
+    }
+    lines.push(format!(
+        "  recommended: {} {}: move phi {:.2} delta {:.2}",
+        best.kind,
+        describe_label(part, best.candidate.label),
+        best.candidate.mv.phi,
+        best.candidate.mv.delta
+    ));
+    lines.push(format!("    why: {}", best.why));
+    lines
+}
+
+/// One candidate of the plan; under uncertainty with what the move tolerates.
+fn candidate_line(part: &Part, c: &Candidate, u: Option<&Uncertainty>) -> String {
+    let head = format!(
+        "    {}: final phi {:.3}, area {:.1} deg^2; best move delta {:.2} phi {:.2}",
+        describe_label(part, c.label),
+        c.final_phi,
+        c.area_deg2,
+        c.mv.delta,
+        c.mv.phi,
+    );
+    match u {
+        None => format!("{head}, margin {:.2} deg", c.margin_deg),
+        Some(u) => {
+            let [d, phi] = c.tolerated(u);
+            format!(
+                "{head}; tolerates +-{d:.2} deg in delta and +-{phi:.2} deg in phi (a margin of {:.2} deg beyond the given)",
+                c.margin_deg
+            )
+        }
+    }
+}
