@@ -76,7 +76,10 @@ fn plans(c: &mut Criterion) {
     for (name, uncertain) in [("plan_nominal", false), ("plan_uncertain", true)] {
         let mut g = c.benchmark_group(name);
         g.sample_size(10);
-        for n in SIZES {
+        // Under a friction interval the combined diagrams cost O(n^2) (README, Performance):
+        // 10,000 vertices take tens of seconds a plan, so that size is left out there.
+        let sizes: &[usize] = if uncertain { &SIZES[..4] } else { &SIZES };
+        for &n in sizes {
             let part = random_convex(n, 7);
             g.throughput(Throughput::Elements(n as u64));
             g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
