@@ -143,6 +143,15 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         analysis.part().name()
     ));
     planned.push(p);
+    // The example meshes: each stable pose planned (poses, drawing and plan JSON; the per-pose
+    // diagrams only with `plan MESH`).
+    for m in crate::meshes::demo_meshes(&a.out)? {
+        planned.push(Planned {
+            header: None,
+            files: m.files,
+            lines: m.lines,
+        });
+    }
     publish(planned, out)
 }
 
@@ -174,6 +183,10 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     if let Some(j) = &a.json {
         not_the_part("--json", j, &a.part)?;
     }
+    if crate::meshes::is_mesh(&a.part) {
+        return plan_mesh(a, out);
+    }
+    crate::meshes::no_mesh_options(&a.mesh, &a.part)?;
     let analysis = request::analysis(&a.part, &a.spec)?;
     // A destination that will be refused fails now, not after the computation (and before
     // --out is created); write_set checks again.
@@ -191,6 +204,29 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         ..Files::all(analysis.part().name())
     };
     publish(vec![plan_part(&analysis, &a.out, &files)?], out)
+}
+
+/// `plan MESH`: every stable pose planned (its six diagrams, the poses' drawing and JSON, the
+/// plan JSON), printed pose by pose.
+fn plan_mesh(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
+    check_uncertainty_flags(&a.spec.u)?;
+    if let Some(j) = a.json.as_ref().filter(|j| {
+        j.parent()
+            .is_none_or(|d| d.as_os_str().is_empty() || d.exists())
+    }) {
+        resolve(j, Dest::Named)?;
+    }
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
+    let m = crate::meshes::plan_mesh(&a.part, &a.mesh, &a.spec, &a.out, a.json.as_deref(), true)?;
+    publish(
+        vec![Planned {
+            header: None,
+            files: m.files,
+            lines: m.lines,
+        }],
+        out,
+    )
 }
 
 /// Which diagrams `plan_part` writes, and how it names them (`STEM-KIND.svg`, `.json`), and

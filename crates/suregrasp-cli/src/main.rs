@@ -7,6 +7,7 @@
 mod commands;
 mod documents;
 mod examples;
+mod meshes;
 mod output;
 mod partfile;
 mod request;
@@ -50,8 +51,12 @@ enum Command {
     /// Tell what one motion does to a part (one line of JSON).
     Query(QueryArgs),
     /// The main job: every diagram of a part into a directory, and the best move of every
-    /// guaranteed grasp on stdout.
+    /// guaranteed grasp on stdout. For a mesh (.stl, .obj): every stable pose planned, with the
+    /// tipping check.
     Plan(PlanArgs),
+    /// The stable resting poses of a 3-D part (a mesh: STL or OBJ), with their probabilities,
+    /// margins, footprints and the outlines the fingers meet.
+    Poses(meshes::PosesArgs),
     /// Run `plan` on every built-in example part, into one directory.
     Demo(DemoArgs),
     /// List the built-in example parts, or copy their files out.
@@ -169,7 +174,7 @@ pub struct QueryArgs {
 
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// The part file (JSON).
+    /// The part file (JSON), or a mesh (STL, OBJ).
     pub part: PathBuf,
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
@@ -177,9 +182,11 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub spec: SpecArgs,
     /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,
-    /// "kind": "plan") to FILE.
+    /// "kind": "plan"; for a mesh "kind": "mesh-plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub mesh: meshes::MeshArgs,
 }
 
 #[derive(Args, Debug)]
@@ -212,6 +219,7 @@ fn main() -> ExitCode {
         Command::Diagram(a) => commands::diagram(&a, &mut out),
         Command::Query(a) => commands::query(&a, &mut out),
         Command::Plan(a) => commands::plan(&a, &mut out),
+        Command::Poses(a) => meshes::poses(&a, &mut out),
         Command::Demo(a) => commands::demo(&a, &mut out),
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),

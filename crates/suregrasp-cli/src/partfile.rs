@@ -109,7 +109,7 @@ pub fn name_problem(name: &str) -> Option<String> {
 
 /// The default part name: the file name without its extension, made a valid name (every
 /// other character replaced by '_', a leading '.' or '-' by '_', cut to [`NAME_MAX`]).
-fn default_name(stem: &str) -> String {
+pub(crate) fn default_name(stem: &str) -> String {
     let mut name: String = stem
         .chars()
         .take(NAME_MAX)

@@ -663,7 +663,7 @@ fn demo_writes_every_diagram_of_every_example() {
     let out = dir.path().join("demo");
     let r = run(&["demo", "--out", s(&out)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(wrote_lines(&r.stdout), 62, "{}", r.stdout);
+    assert_eq!(wrote_lines(&r.stdout), 74, "{}", r.stdout);
     let mut expected: Vec<String> = NAMES
         .iter()
         .flat_map(|n| {
@@ -677,6 +677,12 @@ fn demo_writes_every_diagram_of_every_example() {
         "triangle-figure3-squeeze-grasp.json".to_string(),
         "triangle-figure3-squeeze-grasp.svg".to_string(),
     ]);
+    // And the four example meshes: their poses (picture and JSON) and their plans.
+    for m in ["bracket", "hex-nut", "t-part", "wedge"] {
+        for f in ["poses.svg", "poses.json", "plan.json"] {
+            expected.push(format!("{m}-{f}"));
+        }
+    }
     expected.sort();
     assert_eq!(listing(&out), expected);
     for n in NAMES {
@@ -701,14 +707,14 @@ fn demo_works_from_any_directory_with_the_default_out() {
     let dir = tempfile::tempdir().unwrap();
     let r = run_in(Some(dir.path()), &["demo"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 62);
+    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 74);
 }
 
 #[test]
 fn demo_writes_nothing_when_one_file_cannot_be_written() {
     let dir = tempfile::tempdir().unwrap();
     // A directory where one output file should go: the whole set is refused before anything
-    // is written (the 62 files are published together or not at all).
+    // is written (the 74 files are published together or not at all).
     fs::create_dir(dir.path().join("square-push-stability.svg")).unwrap();
     let r = run(&["demo", "--out", s(dir.path())]);
     assert_eq!(r.code, 1, "{}", r.stderr);

@@ -80,6 +80,7 @@ pub enum SpecError {
 }
 
 /// A part analysed under a spec.
+#[derive(Clone, Debug)]
 pub struct Analysis {
     part: Part,
     spec: Spec,

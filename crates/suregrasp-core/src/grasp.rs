@@ -45,6 +45,7 @@ use crate::squeeze::{seek_avoidance_robust, Seek, SeekAvoidance};
 
 /// Everything the combined diagrams are built from, computed once (the top-level request is
 /// [`crate::analysis::Analysis`]).
+#[derive(Clone, Debug)]
 pub struct Ingredients {
     /// The friction angles, degrees.
     pub friction: FrictionAngles,

@@ -15,6 +15,7 @@
 //! | [`poses`] | [`stable_poses`]: rotation, footprint, margin, probability estimate |
 //! | [`outline`] | [`planar_outline`]: the band's outline and the COF, per pose |
 //! | [`tipping`] | when a push at height `h` tips the part, and whether a range of pushes is safe |
+//! | [`plan`] | per pose, the planar part's guaranteed plan (the core's analysis) and each candidate's tipping check |
 //! | [`shapes`] | solids built in code: test solids and the shipped example meshes |
 //! | [`geom2`] | the planar helpers (2-D hull, distances) |
 //! | [`error`] | [`MeshError`], [`MeshWarning`] |
@@ -45,6 +46,7 @@ pub mod hull;
 pub mod mass;
 pub mod mesh;
 pub mod outline;
+pub mod plan;
 pub mod poses;
 pub mod read;
 pub mod shapes;
