@@ -127,8 +127,8 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     let analysis = Analysis::new(
         triangle.part(),
         &suregrasp_core::analysis::Spec {
-            uncertainty: FIGURE3,
             avoid: triangle.avoided().to_vec(),
+            ..suregrasp_core::analysis::Spec::under(FIGURE3)
         },
     )
     .map_err(|err| anyhow!("{err}"))?;

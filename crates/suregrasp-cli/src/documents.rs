@@ -5,6 +5,7 @@ use crate::text::svg_caption;
 use anyhow::{Context, Result};
 use serde::Serialize;
 use suregrasp_core::analysis::Analysis;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::{Diagram, Move};
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::Plan;
@@ -23,6 +24,9 @@ struct DiagramDoc<'a> {
     avoided_edges: &'a [FeatureRef],
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// Where the COF may be, when it is a region.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// The plan's JSON document, plus the uncertainty it was planned under when that is not exact.
@@ -32,6 +36,8 @@ struct PlanDoc {
     report: report::PlanReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// A query answer, plus the untouchable edges and the uncertainty it was located under when
@@ -44,6 +50,8 @@ struct QueryDoc {
     avoided_edges: Vec<FeatureRef>,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// The JSON form of untouchable edges (0-based).
@@ -57,6 +65,12 @@ fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
 /// The uncertainty a document states: the spec's, when it is more than one coefficient.
 fn stated(a: &Analysis) -> Option<Uncertainty> {
     a.uncertain().then_some(a.spec().uncertainty)
+}
+
+/// The COF region a document states, when there is one.
+fn stated_cof(a: &Analysis) -> Option<CofRegion> {
+    let c = &a.spec().cof;
+    (!c.is_point()).then(|| c.clone())
 }
 
 /// The SVG and JSON documents of `diagram` of analysis `a`. Under uncertainty the SVG draws
@@ -78,7 +92,7 @@ pub(crate) fn diagram_documents(
             n,
             diagram,
             chosen.map(|m| ([m.delta, m.phi], [u.delta, u.phi_total()])),
-            &svg_caption(u),
+            &svg_caption(u, &a.spec().cof),
             &options,
         ),
     };
@@ -86,6 +100,7 @@ pub(crate) fn diagram_documents(
         report: DiagramReport::new(part, diagram),
         avoided_edges: &avoided_refs(part, a.avoided()),
         uncertainty: stated(a),
+        cof_region: stated_cof(a),
     };
     let mut json = to_json(part, &doc).context("cannot serialize the diagram")?;
     json.push('\n');
@@ -98,6 +113,7 @@ pub(crate) fn plan_document(a: &Analysis, p: &Plan) -> Result<String> {
     let doc = PlanDoc {
         report: report::PlanReport::new(a.part(), p, u.as_ref()),
         uncertainty: u,
+        cof_region: stated_cof(a),
     };
     let mut text = to_json(a.part(), &doc).context("cannot serialize the plan")?;
     text.push('\n');
@@ -112,6 +128,7 @@ pub(crate) fn query_line(a: &Analysis, mut report: QueryReport, asked_phi: f64) 
         report,
         avoided_edges: avoided_refs(a.part(), a.avoided()),
         uncertainty: stated(a),
+        cof_region: stated_cof(a),
     };
     serde_json::to_string(&doc).context("cannot serialize the answer")
 }

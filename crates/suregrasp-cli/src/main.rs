@@ -95,6 +95,11 @@ pub struct SpecArgs {
     /// file's "avoid_edges".
     #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
     pub avoid_edge: Vec<String>,
+    /// The centre of friction is known only to within R (the part's units) of the file's COF
+    /// (given or default): every answer then holds for every COF in that disk. Replaces a
+    /// region the file's "cof" gives.
+    #[arg(long = "cof-radius", value_name = "R", allow_hyphen_values = true)]
+    pub cof_radius: Option<f64>,
 }
 
 /// The friction coefficient and the uncertainty bounds: each replaces the part file's value.

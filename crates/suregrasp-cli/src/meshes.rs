@@ -5,6 +5,7 @@
 
 use crate::documents::diagram_documents;
 use crate::output::{write_set, Out, OutFile};
+use crate::request::check_cof_radius;
 use crate::request::{bad, check_uncertainty_flags};
 use crate::{SpecArgs, UncertaintyArgs};
 use anyhow::{Context, Result};
@@ -242,6 +243,7 @@ fn poses_only(l: &Loaded) -> Result<Vec<PosePlan>> {
         uncertainty: Uncertainty::exact(0.0),
         table_mu_max: l.table_mu,
         avoid: Vec::new(),
+        cof_radius_mm: 0.0,
     };
     plan_poses(&l.name, &l.mesh, l.com, &req).map_err(|e| bad(format!("{}: {e}", l.name)))
 }
@@ -339,9 +341,10 @@ pub fn plan_mesh(
             path.display()
         )));
     }
+    let cof_radius = check_cof_radius(spec.cof_radius)?.unwrap_or(0.0);
     let l = load(path, m)?;
     let u = uncertainty_of(&spec.u, path)?;
-    plan_loaded(&l, &u, dir, json, diagrams)
+    plan_loaded(&l, &u, cof_radius, dir, json, diagrams)
 }
 
 /// The friction and bounds a mesh is planned under: the flags alone (a mesh has no friction of
@@ -368,6 +371,7 @@ fn uncertainty_of(flags: &UncertaintyArgs, path: &Path) -> Result<Uncertainty> {
 fn plan_loaded(
     l: &Loaded,
     u: &Uncertainty,
+    cof_radius_mm: f64,
     dir: &Path,
     json: Option<&Path>,
     diagrams: bool,
@@ -377,6 +381,7 @@ fn plan_loaded(
         uncertainty: *u,
         table_mu_max: l.table_mu,
         avoid: Vec::new(),
+        cof_radius_mm,
     };
     let plans =
         plan_poses(&l.name, &l.mesh, l.com, &req).map_err(|e| bad(format!("{}: {e}", l.name)))?;
@@ -523,7 +528,14 @@ pub fn demo_meshes(dir: &Path) -> Result<Vec<MeshPlanned>> {
             band: None,
             table_mu: DEFAULT_TABLE_MU,
         };
-        out.push(plan_loaded(&l, &Uncertainty::exact(0.3), dir, None, false)?);
+        out.push(plan_loaded(
+            &l,
+            &Uncertainty::exact(0.3),
+            0.0,
+            dir,
+            None,
+            false,
+        )?);
     }
     Ok(out)
 }

@@ -13,11 +13,15 @@
 //!   coefficient, a number `>= 0`, or an interval `{"min": a, "max": b}` (`0 <= a <= b`) when it
 //!   is only known to lie in between.
 //! * `cof` (optional): the centre of friction `[x, y]`, strictly inside the hull; default: the
-//!   area centroid of the outline.
+//!   area centroid of the outline. When it is known only to a region: `{"center": [x, y],
+//!   "radius": r}` (a disk; `center` optional, default the area centroid) or `{"polygon": [[x,
+//!   y], ...]}` (convex, either winding; its area centroid is the nominal COF). The region must
+//!   lie strictly inside the hull.
 //! * `name` (optional): a non-empty string; default: the file name without its extension.
 //! * `uncertainty` (optional): `{"phi": D, "ori": D, "delta": D}`, the +- bounds in degrees of
 //!   the gripper orientation, the part orientation and the motion direction; each field
-//!   optional (default 0).
+//!   optional (default 0). `"shape": E` (a vertex tolerance) is read and must be 0: a shape
+//!   tolerance is not analysed yet, and a nonzero one is refused rather than ignored.
 //! * `avoid_edges` (optional): a list of untouchable edges (Section VII, e.g. wet glue), as the
 //!   paper's 1-based edge numbers the outputs use (`e1` the longest, counter-clockwise): `[1, 3]`.
 //!   Each must be an integer from 1 to the part's number of edges (after the hull is taken);
@@ -35,6 +39,7 @@ use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visit
 use serde_json::{Map, Number, Value};
 use std::cell::RefCell;
 use std::fmt;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::part::{Part, PartError, PartWarning};
 use suregrasp_core::uncertainty::Uncertainty;
 
@@ -49,7 +54,10 @@ pub const FIELDS: [&str; 6] = [
 ];
 
 /// The fields of the `uncertainty` object, in the order they are documented.
-pub const UNCERTAINTY_FIELDS: [&str; 3] = ["phi", "ori", "delta"];
+pub const UNCERTAINTY_FIELDS: [&str; 4] = ["phi", "ori", "delta", "shape"];
+
+/// The fields of the region forms of `cof`.
+pub const COF_FIELDS: [&str; 3] = ["center", "radius", "polygon"];
 
 /// The fields of the interval form of `mu`.
 pub const MU_FIELDS: [&str; 2] = ["min", "max"];
@@ -70,6 +78,9 @@ pub struct Parsed {
     /// The file's untouchable edges (`avoid_edges`), 0-based, in the file's order (repeats
     /// kept); empty when absent.
     pub avoid_edges: Vec<usize>,
+    /// Where the file says the COF may be ([`CofRegion::Point`] for a point or no `cof`),
+    /// validated against the part.
+    pub cof_region: CofRegion,
 }
 
 /// The longest part name: output names add up to 28 characters (`-figure3`,
@@ -226,9 +237,95 @@ pub fn parse(
         }
     };
 
-    let cof = match present("cof") {
-        None => None,
-        Some(v) => Some(point(v).map_err(|(sub, p)| fail(Some(&format!("cof{sub}")), p))?),
+    // The COF: a point, or a region (a disk or a polygon) whose centre is the nominal COF.
+    enum CofForm {
+        Point(Option<[f64; 2]>),
+        Disk(Option<[f64; 2]>, f64),
+        Polygon(Vec<[f64; 2]>),
+    }
+    let cof_form = match present("cof") {
+        None => CofForm::Point(None),
+        Some(Value::Object(fields)) => {
+            check_keys(fields, &COF_FIELDS, "the region form of \"cof\"", |k| {
+                format!("cof.{k}")
+            })
+            .map_err(|(f, p)| fail(Some(&f), p))?;
+            let get = |k: &str| fields.get(k).filter(|v| !v.is_null());
+            match (get("center"), get("radius"), get("polygon")) {
+                (_, Some(_), Some(_)) | (Some(_), None, Some(_)) => {
+                    return Err(fail(
+                        Some("cof"),
+                        "give either a disk {\"center\": [x, y], \"radius\": r} or a polygon {\"polygon\": [[x, y], ...]}, not both".into(),
+                    ))
+                }
+                (c, Some(r), None) => {
+                    let center = match c {
+                        None => None,
+                        Some(v) => Some(
+                            point(v).map_err(|(sub, p)| fail(Some(&format!("cof.center{sub}")), p))?,
+                        ),
+                    };
+                    let radius = match r {
+                        Value::Number(n) => n.as_f64().unwrap_or(f64::NAN),
+                        other => {
+                            return Err(fail(
+                                Some("cof.radius"),
+                                format!("expected a number, found {}", describe(other)),
+                            ))
+                        }
+                    };
+                    if !(radius.is_finite() && radius >= 0.0) {
+                        return Err(fail(
+                            Some("cof.radius"),
+                            format!("the radius must be a finite number >= 0, not {radius}"),
+                        ));
+                    }
+                    CofForm::Disk(center, radius)
+                }
+                (Some(_), None, None) => {
+                    return Err(fail(
+                        Some("cof.radius"),
+                        "missing; a COF disk is {\"center\": [x, y], \"radius\": r} (for a known COF give the point [x, y] itself)".into(),
+                    ))
+                }
+                (None, None, Some(Value::Array(items))) => {
+                    let mut pts = Vec::with_capacity(items.len());
+                    for (i, item) in items.iter().enumerate() {
+                        pts.push(point(item).map_err(|(sub, p)| {
+                            fail(Some(&format!("cof.polygon[{i}]{sub}")), p)
+                        })?);
+                    }
+                    CofForm::Polygon(pts)
+                }
+                (None, None, Some(v)) => {
+                    return Err(fail(
+                        Some("cof.polygon"),
+                        format!("expected a list of [x, y] points, found {}", describe(v)),
+                    ))
+                }
+                (None, None, None) => {
+                    return Err(fail(
+                        Some("cof"),
+                        "an empty region; give {\"center\": [x, y], \"radius\": r} or {\"polygon\": [[x, y], ...]}".into(),
+                    ))
+                }
+            }
+        }
+        Some(v) => CofForm::Point(Some(
+            point(v).map_err(|(sub, p)| fail(Some(&format!("cof{sub}")), p))?,
+        )),
+    };
+    let cof = match &cof_form {
+        CofForm::Point(c) | CofForm::Disk(c, _) => *c,
+        CofForm::Polygon(pts) => {
+            if pts.len() < 3 {
+                return Err(fail(
+                    Some("cof.polygon"),
+                    format!("a COF polygon needs at least 3 vertices, not {}", pts.len()),
+                ));
+            }
+            Some(polygon_centroid(pts))
+        }
     };
 
     // The file's friction: one number or an interval, each value checked on its own.
@@ -319,6 +416,21 @@ pub fn parse(
                     ));
                 };
                 let d = n.as_f64().unwrap_or(f64::NAN);
+                if key == "shape" {
+                    if !(d.is_finite() && d >= 0.0) {
+                        return Err(fail(
+                            Some(&field),
+                            format!("expected a tolerance >= 0 in the part's units, found {d}"),
+                        ));
+                    }
+                    if d > 0.0 {
+                        return Err(fail(
+                            Some(&field),
+                            format!("a shape tolerance ({d}) is not analysed yet: suregrasp would treat the outline as exact and could promise moves that fail; remove it (or set 0), or grow the COF region and the angle bounds to cover it"),
+                        ));
+                    }
+                    continue;
+                }
                 // Each bound on its own first, so the message names the field at fault.
                 let mut alone = Uncertainty::exact(0.0);
                 *angle_mut(&mut alone, key) = d;
@@ -378,6 +490,17 @@ pub fn parse(
         };
         fail(Some(&field), e.to_string())
     })?;
+    let cof_region = match cof_form {
+        CofForm::Point(_) => CofRegion::Point,
+        CofForm::Disk(center, radius) => CofRegion::Disk {
+            center: center.unwrap_or(part.cof()),
+            radius,
+        },
+        CofForm::Polygon(vertices) => CofRegion::Polygon { vertices },
+    };
+    cof_region
+        .validate(&part)
+        .map_err(|e| fail(Some(e.field), e.message))?;
     let mut avoid_edges = Vec::with_capacity(avoid.len());
     for (field, k) in avoid {
         match usize::try_from(k) {
@@ -398,7 +521,31 @@ pub fn parse(
         u,
         warnings,
         avoid_edges,
+        cof_region,
     })
+}
+
+/// The area centroid of a polygon (the nominal COF of a COF polygon); the mean of its vertices
+/// when it has no area (then [`CofRegion::validate`] refuses it).
+fn polygon_centroid(v: &[[f64; 2]]) -> [f64; 2] {
+    let m = v.len();
+    let (mut cx, mut cy, mut a2) = (0.0, 0.0, 0.0);
+    for i in 0..m {
+        let (p, q) = (v[i], v[(i + 1) % m]);
+        let w = p[0] * q[1] - q[0] * p[1];
+        cx += (p[0] + q[0]) * w;
+        cy += (p[1] + q[1]) * w;
+        a2 += w;
+    }
+    if a2.abs() > 0.0 && (cx / a2).is_finite() && (cy / a2).is_finite() {
+        [cx / (3.0 * a2), cy / (3.0 * a2)]
+    } else {
+        let k = m as f64;
+        [
+            v.iter().map(|p| p[0]).sum::<f64>() / k,
+            v.iter().map(|p| p[1]).sum::<f64>() / k,
+        ]
+    }
 }
 
 /// The angle bound `key` (`phi`, `ori` or `delta`) of `u`.
@@ -703,6 +850,96 @@ mod tests {
         assert!(e.contains("field \"mu\""), "{e}");
     }
 
+    /// Issue 12: the COF as a disk (centre optional: the part's default COF) or a polygon
+    /// (nominal COF its centroid); bad regions name their field.
+    #[test]
+    fn cof_regions_parse_and_bad_ones_name_their_field() {
+        let region = |cof: &str| {
+            parse(
+                "p.json",
+                "p",
+                &format!(r#"{{{TRI}, "mu": 0.2, "cof": {cof}}}"#),
+                None,
+            )
+            .map(|p| (p.part.cof(), p.cof_region))
+            .map_err(|e| e.0)
+        };
+        let (c, r) = region(r#"{"center": [3, 1], "radius": 0.2}"#).unwrap();
+        assert_eq!(c, [3.0, 1.0]);
+        assert_eq!(
+            r,
+            CofRegion::Disk {
+                center: [3.0, 1.0],
+                radius: 0.2
+            }
+        );
+        let (c, r) = region(r#"{"radius": 0.1}"#).unwrap();
+        assert_eq!(
+            r,
+            CofRegion::Disk {
+                center: c,
+                radius: 0.1
+            }
+        );
+        let (c, r) =
+            region(r#"{"polygon": [[2.5, 0.5], [3.5, 0.5], [3.5, 1.5], [2.5, 1.5]]}"#).unwrap();
+        assert!(
+            (c[0] - 3.0).abs() < 1e-12 && (c[1] - 1.0).abs() < 1e-12,
+            "{c:?}"
+        );
+        assert!(matches!(r, CofRegion::Polygon { ref vertices } if vertices.len() == 4));
+        let (_, r) = region("[3, 1]").unwrap();
+        assert_eq!(r, CofRegion::Point);
+        for (cof, expect) in [
+            (r#"{"center": [3, 1]}"#, "field \"cof.radius\": missing"),
+            (
+                r#"{"center": [3, 1], "radius": -1}"#,
+                "field \"cof.radius\": the radius must be a finite number >= 0",
+            ),
+            (
+                r#"{"center": [3, 1], "radius": "1"}"#,
+                "field \"cof.radius\": expected a number",
+            ),
+            (r#"{"center": [3, 1], "radius": 5}"#, "field \"cof.radius\""),
+            (r#"{"center": [3], "radius": 0.1}"#, "field \"cof.center"),
+            (r#"{"radius": 0.1, "polygon": [[0, 0]]}"#, "not both"),
+            (
+                r#"{"polygon": [[2, 0.5], [3, 0.5]]}"#,
+                "at least 3 vertices",
+            ),
+            (
+                r#"{"polygon": 4}"#,
+                "field \"cof.polygon\": expected a list",
+            ),
+            (
+                r#"{"polygon": [[1, 0.5], [9, 0.5], [3, 2.4]]}"#,
+                "field \"cof.polygon",
+            ),
+            (
+                r#"{"centre": [3, 1], "radius": 0.1}"#,
+                "field \"cof.centre\": unknown field",
+            ),
+            ("{}", "field \"cof\": an empty region"),
+        ] {
+            let e = region(cof).unwrap_err();
+            assert!(e.contains(expect), "{cof}: {e}");
+        }
+        let e = err(&format!(
+            r#"{{{TRI}, "mu": 0.2, "uncertainty": {{"shape": 0.1}}}}"#
+        ));
+        assert!(
+            e.contains("field \"uncertainty.shape\"") && e.contains("not analysed"),
+            "{e}"
+        );
+        assert!(parse(
+            "p.json",
+            "p",
+            &format!(r#"{{{TRI}, "mu": 0.2, "uncertainty": {{"shape": 0}}}}"#),
+            None
+        )
+        .is_ok());
+    }
+
     #[test]
     fn bad_intervals_and_bounds_name_their_field() {
         for (text, expect) in [
@@ -717,7 +954,7 @@ mod tests {
             (r#""mu": 0.2, "uncertainty": {"ori": 200}"#, "field \"uncertainty.ori\": phi + ori = 200"),
             (r#""mu": 0.2, "uncertainty": {"phi": 100, "ori": 80}"#, "field \"uncertainty.phi\": phi + ori = 180 degrees covers every orientation"),
             (r#""mu": 0.2, "uncertainty": {"delta": 90}"#, "field \"uncertainty.delta\": delta = 90 degrees covers every direction"),
-            (r#""mu": 0.2, "uncertainty": {"psi": 1}"#, "field \"uncertainty.psi\": unknown field (did you mean \"phi\"?); the \"uncertainty\" object has the fields \"phi\", \"ori\" and \"delta\""),
+            (r#""mu": 0.2, "uncertainty": {"psi": 1}"#, "field \"uncertainty.psi\": unknown field (did you mean \"phi\"?); the \"uncertainty\" object has the fields \"phi\", \"ori\", \"delta\" and \"shape\""),
             (r#""mu": 0.2, "uncertainty": {"phi": "1"}"#, "field \"uncertainty.phi\": expected a number of degrees"),
             (r#""mu": 0.2, "uncertainty": 5"#, "field \"uncertainty\": expected an object"),
         ] {

@@ -10,6 +10,7 @@ use crate::{examples, partfile, BadInput, SpecArgs, UncertaintyArgs};
 use anyhow::Result;
 use std::path::Path;
 use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::part::{Part, PartError};
 use suregrasp_core::uncertainty::Uncertainty;
 
@@ -99,10 +100,21 @@ pub(crate) fn check_uncertainty_flags(f: &UncertaintyArgs) -> Result<Option<[f64
     Ok(Some([lo, hi]))
 }
 
+/// Validate a `--cof-radius` value (before any file is read).
+pub(crate) fn check_cof_radius(r: Option<f64>) -> Result<Option<f64>> {
+    match r {
+        Some(r) if !(r.is_finite() && r >= 0.0) => Err(bad(format!(
+            "--cof-radius: expected a finite distance >= 0 in the part's units, got {r}"
+        ))),
+        other => Ok(other),
+    }
+}
+
 /// The validated request of `diagram`, `query` and `plan`: the part file at `path` with the
 /// flags `flags` (warnings to stderr), analysed.
 pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
     let mu = check_uncertainty_flags(&flags.u)?;
+    check_cof_radius(flags.cof_radius)?;
     let asked = parse_edges(&flags.avoid_edge)?;
     let label = path.display().to_string();
     let file = read(path, mu)?;
@@ -114,11 +126,24 @@ pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
         &asked,
         &flags.avoid_edge,
     )?;
+    let cof = match flags.cof_radius {
+        None => file.cof_region,
+        Some(radius) => {
+            let disk = CofRegion::Disk {
+                center: file.part.cof(),
+                radius,
+            };
+            disk.validate(&file.part)
+                .map_err(|e| bad(format!("--cof-radius {radius}: {label}: {}", e.message)))?;
+            disk
+        }
+    };
     new_analysis(
         &file.part,
         Spec {
             uncertainty: u,
             avoid,
+            cof,
         },
     )
 }
@@ -132,6 +157,7 @@ pub(crate) fn example_analysis(e: &examples::Example, mu: Option<[f64; 2]>) -> R
         Spec {
             uncertainty: p.u,
             avoid: p.avoid_edges,
+            cof: p.cof_region,
         },
     )
 }
@@ -247,8 +273,8 @@ fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {
 /// Read, validate and build the part in `path` for a command that uses one friction
 /// coefficient and no uncertainty (`simulate`, `validate`): a friction interval or an
 /// uncertainty in the file is reported as not used, and the part carries the interval's lowest
-/// coefficient.
-pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
+/// coefficient. Also returns where the file says the COF may be (its region, if any).
+pub(crate) fn load_part_and_cof(path: &Path, mu: Option<f64>) -> Result<(Part, CofRegion)> {
     let p = read(path, mu.map(|m| [m, m]))?;
     if !p.avoid_edges.is_empty() {
         eprintln!(
@@ -264,7 +290,7 @@ pub(crate) fn load_part(path: &Path, mu: Option<f64>) -> Result<Part> {
             p.part.mu()
         );
     }
-    Ok(p.part)
+    Ok((p.part, p.cof_region))
 }
 
 fn build(label: &str, stem: &str, text: &str, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {

@@ -5,7 +5,7 @@
 
 use crate::commands::same_file;
 use crate::output::{write_file, Out};
-use crate::request::{bad, check_angle, check_mu, check_phi, load_part};
+use crate::request::{bad, check_angle, check_mu, check_phi, load_part_and_cof};
 use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
@@ -50,6 +50,10 @@ pub struct SimulateArgs {
     /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Simulate with the COF at (X, Y) (inside the part) instead of the file's: one point of
+    /// a COF region, say. The prediction is the nominal analysis with the COF there.
+    #[arg(long, num_args = 2, value_names = ["X", "Y"], allow_hyphen_values = true)]
+    pub cof: Option<Vec<f64>>,
 }
 
 /// Validate a friction coefficient given on the command line.
@@ -141,7 +145,23 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
             )));
         }
     }
-    let part = load_part(&a.part, mu)?;
+    let (file_part, region) = load_part_and_cof(&a.part, mu)?;
+    let part = match a.cof.as_deref() {
+        Some(&[x, y]) => file_part
+            .with_cof([x, y])
+            .map_err(|e| bad(format!("--cof {x} {y}: {}: {e}", a.part.display())))?,
+        _ => {
+            if !region.is_point() {
+                eprintln!(
+                    "warning: {}: the file's COF is a region ({region}); simulating with its centre ({}, {}): give --cof X Y for another point of it",
+                    a.part.display(),
+                    file_part.cof()[0],
+                    file_part.cof()[1]
+                );
+            }
+            file_part
+        }
+    };
     let settings = Settings::default();
     let t0 = Instant::now();
     let r = suregrasp_sim::simulate(

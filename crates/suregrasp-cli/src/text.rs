@@ -3,6 +3,7 @@
 //! `report::describe_label`; uncertainties: `Uncertainty`'s `Display` and word methods).
 
 use suregrasp_core::analysis::Analysis;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::decision::MARGIN_STEP_DEG;
 use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
 use suregrasp_core::numeric::ANGLE_TOL_DEG;
@@ -13,28 +14,38 @@ use suregrasp_core::report::{describe_edges, describe_label};
 use suregrasp_core::uncertainty::Uncertainty;
 
 /// The assumed uncertainty, as the header lines print it.
-fn assumed(u: &Uncertainty) -> String {
+fn assumed(u: &Uncertainty, cof: &CofRegion) -> String {
     let mu = if u.mu_min == u.mu_max {
         format!("mu {}", u.mu_min)
     } else {
         format!("mu anywhere in [{}, {}]", u.mu_min, u.mu_max)
     };
-    format!("assumed uncertainty: {mu}, {}", u.bounds_words())
+    let cof = if cof.is_point() {
+        String::new()
+    } else {
+        format!(", {cof}")
+    };
+    format!("assumed uncertainty: {mu}, {}{cof}", u.bounds_words())
 }
 
 /// The caption of a guaranteed diagram's drawing.
-pub(crate) fn svg_caption(u: &Uncertainty) -> String {
+pub(crate) fn svg_caption(u: &Uncertainty, cof: &CofRegion) -> String {
     let mu = if u.mu_min == u.mu_max {
         format!("μ = {}", u.mu_min)
     } else {
         format!("μ anywhere in [{}, {}]", u.mu_min, u.mu_max)
     };
     format!(
-        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ. Faint: without uncertainty, at μ = {}.",
+        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ{}. Faint: without uncertainty, at μ = {}.",
         u.delta,
         u.phi,
         u.ori,
         u.phi_total(),
+        if cof.is_point() {
+            String::new()
+        } else {
+            format!("; {cof}")
+        },
         0.5 * (u.mu_min + u.mu_max)
     )
 }
@@ -72,7 +83,7 @@ pub(crate) fn summary(a: &Analysis, diagram: &Diagram) -> Vec<String> {
                 u.friction_with_angles(),
                 diagram.regions.len()
             ),
-            format!("  {}", assumed(u)),
+            format!("  {}", assumed(u, &a.spec().cof)),
         ]
     } else {
         vec![format!(
@@ -134,7 +145,7 @@ pub(crate) fn plan_lines(a: &Analysis, p: &Plan) -> Vec<String> {
     if uncertain {
         lines.push(format!(
             "  {}; every move below is guaranteed for all of it",
-            assumed(u)
+            assumed(u, &a.spec().cof)
         ));
     }
     if !p.avoided.is_empty() {

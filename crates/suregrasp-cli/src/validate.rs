@@ -6,7 +6,7 @@
 
 use crate::commands::same_file;
 use crate::output::{write_file, Out};
-use crate::request::{bad, check_mu, load_part};
+use crate::request::{bad, check_cof_radius, check_mu, load_part_and_cof};
 use crate::simulate::check_coefficient;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -17,11 +17,12 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::part::Part;
 use suregrasp_core::report::{PartReport, SCHEMA};
 use suregrasp_sim::validate::{
-    diagrams, run_trials, sample_moves, DiagramValidation, Stratum, DELAY_MM, DELTA_MIN, NEAR_DEG,
-    TABLE_MU_RANGE,
+    diagrams, diagrams_under, draw_cofs, run_trials, sample_moves, DiagramValidation, Stratum,
+    DELAY_MM, DELTA_MIN, NEAR_DEG, TABLE_MU_RANGE,
 };
 use suregrasp_sim::Settings;
 
@@ -44,6 +45,11 @@ pub struct ValidateArgs {
     /// Simulation threads (default: the number of cores).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
+    /// The COF is known only to within R of the file's COF: the diagrams validated are the
+    /// ones guaranteed for that disk, and each move is simulated with a COF drawn in it (a
+    /// third on its boundary). Replaces a region the file's "cof" gives.
+    #[arg(long = "cof-radius", value_name = "R", allow_hyphen_values = true)]
+    pub cof_radius: Option<f64>,
     /// Write the whole report (every move) as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -84,6 +90,9 @@ struct ValidationJson<'a> {
     table_mu: Option<f64>,
     settings: &'a Settings,
     diagrams: &'a [DiagramValidation],
+    /// The COF region the diagrams are guaranteed for (each trial's `cof` drawn in it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<&'a CofRegion>,
     /// Diagrams not validated (none since the squeeze simulation; kept for readers of the
     /// earlier reports).
     not_validated: Vec<&'static str>,
@@ -114,18 +123,44 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
             )));
         }
     }
-    let part = load_part(&a.part, mu)?;
+    check_cof_radius(a.cof_radius)?;
+    let (part, file_region) = load_part_and_cof(&a.part, mu)?;
+    let region = match a.cof_radius {
+        None => file_region,
+        Some(radius) => {
+            let disk = CofRegion::Disk {
+                center: part.cof(),
+                radius,
+            };
+            disk.validate(&part).map_err(|e| {
+                bad(format!(
+                    "--cof-radius {radius}: {}: {}",
+                    a.part.display(),
+                    e.message
+                ))
+            })?;
+            disk
+        }
+    };
     let jobs = a.jobs.unwrap_or_else(|| {
         std::thread::available_parallelism()
             .map(|n| n.get())
             .unwrap_or(1)
     });
     let settings = Settings::default();
-    let all = diagrams(&part);
+    let all = if region.is_point() {
+        diagrams(&part)
+    } else {
+        diagrams_under(&part, &region)
+    };
     let samples: Vec<_> = all
         .iter()
         .enumerate()
-        .map(|(k, d)| sample_moves(d, a.samples, diagram_seed(a.seed, k), table_mu))
+        .map(|(k, d)| {
+            let mut s = sample_moves(d, a.samples, diagram_seed(a.seed, k), table_mu);
+            draw_cofs(&mut s, &part, &region, diagram_seed(a.seed, k));
+            s
+        })
         .collect();
     let total: usize = samples.iter().map(|s| s.len()).sum();
 
@@ -165,6 +200,13 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
     let mut timing = timing(jobs, &all_times, t_all.elapsed(), all_steps);
     bar.finish_and_clear();
 
+    if !region.is_point() {
+        out.line(&format!(
+            "{}: the diagrams guaranteed for every COF in the region ({region}); each move simulated with a COF drawn in it.",
+            part.name()
+        ))?;
+        out.line("")?;
+    }
     for (v, t) in validation.iter().zip(&timings) {
         for line in tables(&part, a, v, t) {
             out.line(&line)?;
@@ -186,6 +228,7 @@ pub fn validate(a: &ValidateArgs, out: &mut Out) -> Result<ExitCode> {
             table_mu,
             settings: &settings,
             diagrams: &validation,
+            cof_region: (!region.is_point()).then_some(&region),
             not_validated: Vec::new(),
             timing,
         };

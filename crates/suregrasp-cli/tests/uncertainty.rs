@@ -274,7 +274,7 @@ fn bad_part_files_name_the_field() {
         (
             "unknown_in_uncertainty",
             r#""mu": 0.25, "uncertainty": {"phi": 1, "mu": 0.1}"#,
-            "field \"uncertainty.mu\": unknown field; the \"uncertainty\" object has the fields \"phi\", \"ori\" and \"delta\"",
+            "field \"uncertainty.mu\": unknown field; the \"uncertainty\" object has the fields \"phi\", \"ori\", \"delta\" and \"shape\"",
         ),
         (
             "typo_in_uncertainty",
@@ -359,6 +359,11 @@ fn bad_flags_name_the_flag() {
             vec!["error: --u-phi with --u-ori: phi + ori = 180 degrees covers every orientation"],
         ),
         (vec!["--u-phi", "abc"], vec!["--u-phi"]),
+        (
+            vec!["--cof-radius", "-0.1"],
+            vec!["error: --cof-radius: expected a finite distance >= 0 in the part's units, got -0.1"],
+        ),
+        (vec!["--cof-radius", "5"], vec!["error: --cof-radius 5: "]),
     ];
     for (flags, expect) in &cases {
         assert_rejected(dir.path(), &part, flags, expect);
@@ -626,4 +631,49 @@ fn simulate_reports_that_it_ignores_the_uncertainty() {
     );
     let v: Value = serde_json::from_str(&r.stdout).unwrap();
     assert_eq!(v["mu"], 0.15);
+}
+
+/// Issue 12: `--cof-radius` (or a disk in the part file) makes the diagrams guaranteed for every
+/// COF in the disk: the JSON echoes the region, a query keeps its outcome with less margin, and a
+/// larger disk never leaves more.
+#[test]
+fn a_cof_disk_is_echoed_and_only_ever_shrinks_the_margin() {
+    let tri = example("triangle");
+    let (motion, phi, delta) = ("push", "230", "45");
+    let q0 = query(&tri, motion, phi, delta, &[]);
+    assert_eq!(q0["guaranteed"], true, "{q0}");
+    assert!(q0.get("cof_region").is_none(), "{q0}");
+    let mut last = margin(&q0);
+    for r in ["0.05", "0.15", "0.3"] {
+        let q = query(&tri, motion, phi, delta, &["--cof-radius", r]);
+        assert_eq!(q["cof_region"]["kind"], "disk", "{q}");
+        assert_eq!(q["cof_region"]["radius"].as_f64(), r.parse::<f64>().ok());
+        assert_eq!(q["cof_region"]["center"][0], 2.6);
+        assert!(
+            margin(&q) <= last + 1e-9,
+            "radius {r}: {} > {last}",
+            margin(&q)
+        );
+        if q["guaranteed"] == true {
+            assert_eq!(q["outcome"], q0["outcome"], "{q}");
+        }
+        last = margin(&q);
+    }
+    assert!(last < margin(&q0), "a 0.3 disk costs margin: {last}");
+    // The same disk from the part file gives the same answer as the flag.
+    let dir = tempfile::tempdir().unwrap();
+    let disk = dir.path().join("disk.json");
+    fs::write(
+        &disk,
+        r#"{"vertices": [[0, 0], [10, 0], [3, 2.5]], "cof": {"center": [2.6, 1.0], "radius": 0.15}, "mu": 0.25}"#,
+    )
+    .unwrap();
+    let a = query(disk.to_str().unwrap(), motion, phi, delta, &[]);
+    let b = query(&tri, motion, phi, delta, &["--cof-radius", "0.15"]);
+    assert_eq!(a["margin_deg"], b["margin_deg"]);
+    assert_eq!(a["guaranteed"], b["guaranteed"]);
+    // A radius of 0 is the known COF: the answer of before, with no region echoed.
+    let z = query(&tri, motion, phi, delta, &["--cof-radius", "0"]);
+    assert_eq!(z["margin_deg"], q0["margin_deg"]);
+    assert!(z.get("cof_region").is_none(), "{z}");
 }

@@ -21,17 +21,18 @@
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
 //! // The paper's Figure 3 setting.
 //! let figure3 = Uncertainty { mu_min: 0.15, mu_max: 0.35, phi: 5.0, ori: 50.0, delta: 5.0 };
-//! let a = Analysis::new(&tri, &Spec { uncertainty: figure3, avoid: vec![] }).unwrap();
+//! let a = Analysis::new(&tri, &Spec::under(figure3)).unwrap();
 //! let d = a.diagram(DiagramKind::SqueezeGrasp);
 //! assert_eq!(d.regions.len(), 2); // both grasps of e1 against V3 survive
 //! let p = a.plan();
 //! let best = &p.grasp_types[0].candidates[0]; // the best squeeze
 //! assert!(a.query(Motion::Squeeze, best.mv).guaranteed);
 //! // With e2 untouchable as well, every squeeze would lie a finger on it at some point.
-//! let wet = Analysis::new(&tri, &Spec { uncertainty: figure3, avoid: vec![1] }).unwrap();
+//! let wet = Analysis::new(&tri, &Spec { avoid: vec![1], ..Spec::under(figure3) }).unwrap();
 //! assert!(wet.diagram(DiagramKind::SqueezeGrasp).regions.is_empty());
 //! ```
 
+use crate::cof::{CofRegion, CofRegionError};
 use crate::diagram::{Diagram, DiagramKind, Move};
 use crate::grasp::Ingredients;
 use crate::motion::Motion;
@@ -49,6 +50,9 @@ pub struct Spec {
     /// Untouchable edges, 0-based (any order; repeats count once): no move may lie a finger
     /// flat on them (Section VII).
     pub avoid: Vec<usize>,
+    /// Where the centre of friction may be ([`crate::cof`]); [`CofRegion::Point`] is the
+    /// part's own COF.
+    pub cof: CofRegion,
 }
 
 impl Spec {
@@ -57,6 +61,7 @@ impl Spec {
         Spec {
             uncertainty: Uncertainty::exact(part.mu()),
             avoid: Vec::new(),
+            cof: CofRegion::Point,
         }
     }
     /// Exactly this uncertainty, nothing to avoid.
@@ -64,6 +69,7 @@ impl Spec {
         Spec {
             uncertainty,
             avoid: Vec::new(),
+            cof: CofRegion::Point,
         }
     }
 }
@@ -77,6 +83,9 @@ pub enum SpecError {
     /// An untouchable edge the part does not have.
     #[error(transparent)]
     NoSuchEdge(#[from] NoSuchEdge),
+    /// A COF region that is malformed or leaves the part ([`CofRegion::validate`]).
+    #[error(transparent)]
+    Cof(#[from] CofRegionError),
 }
 
 /// A part analysed under a spec.
@@ -97,6 +106,7 @@ impl Analysis {
     pub fn new(part: &Part, spec: &Spec) -> Result<Analysis, SpecError> {
         let u = spec.uncertainty;
         u.validate()?;
+        spec.cof.validate(part)?;
         if let Some(&edge) = spec.avoid.iter().find(|&&k| k >= part.len()) {
             return Err(NoSuchEdge {
                 edge,
@@ -113,12 +123,20 @@ impl Analysis {
             part.with_mu(u.mu_min)
                 .expect("a validated friction coefficient")
         };
-        let ingredients = Ingredients::robust(&part, u.angles()).avoiding(&part, &avoid);
+        // A disk of radius 0 is the point itself (one analysis path for both).
+        let cof = if spec.cof.is_point() {
+            CofRegion::Point
+        } else {
+            spec.cof.clone()
+        };
+        let ingredients =
+            Ingredients::under(&part, u.angles(), cof.clone()).avoiding(&part, &avoid);
         Ok(Analysis {
             part,
             spec: Spec {
                 uncertainty: u,
                 avoid,
+                cof,
             },
             ingredients,
         })
@@ -139,7 +157,7 @@ impl Analysis {
     /// `true` unless the spec is one known friction coefficient and no bounds: the diagrams are
     /// then guaranteed ones, and a margin is what a move absorbs beyond the bounds.
     pub fn uncertain(&self) -> bool {
-        !self.spec.uncertainty.is_exact()
+        !self.spec.uncertainty.is_exact() || !self.spec.cof.is_point()
     }
     /// What the diagrams are combined from.
     pub fn ingredients(&self) -> &Ingredients {
@@ -172,6 +190,7 @@ impl Analysis {
             &Spec {
                 uncertainty: Uncertainty::exact(mid),
                 avoid: self.spec.avoid.clone(),
+                cof: CofRegion::Point,
             },
         )
         .expect("the spec was valid")

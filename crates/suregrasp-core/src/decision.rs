@@ -27,6 +27,7 @@
 //! assert!(q.balance > 0.0 && q.balance < 1.0);
 //! ```
 
+use crate::cof::CofRegion;
 use crate::feature::Feature;
 use crate::part::Part;
 use crate::squeeze::Seek;
@@ -47,17 +48,23 @@ pub struct Quality {
 
 /// The quality of the grasp at seek line `seek`, for lowest friction angle `alpha_lo`.
 pub fn quality(part: &Part, seek: &Seek, alpha_lo: f64) -> Quality {
+    quality_under(part, seek, alpha_lo, &CofRegion::Point)
+}
+
+/// [`quality`] with the COF anywhere in `cof`: the balance is the worst over the region (the
+/// projection's parameter is linear in the COF, so a polygon's worst is at a vertex and a
+/// disk's at a tangent).
+pub fn quality_under(part: &Part, seek: &Seek, alpha_lo: f64, cof: &CofRegion) -> Quality {
     let firmness_deg = 90.0 + alpha_lo - seek.lambda.max(seek.rho);
     let edge = match (seek.pair.plane1, seek.pair.plane2) {
         (Feature::Edge(k), _) | (_, Feature::Edge(k)) => k,
         _ => unreachable!("a seek line has an edge"),
     };
-    let (a, b, c) = (part.vertex(edge), part.vertex(edge + 1), part.cof());
-    let e = [b[0] - a[0], b[1] - a[1]];
-    let t = ((c[0] - a[0]) * e[0] + (c[1] - a[1]) * e[1]) / (e[0] * e[0] + e[1] * e[1]);
+    let (t0, t1) = cof.projection_range(part.cof(), part.vertex(edge), part.vertex(edge + 1));
+    let off = (2.0 * t0 - 1.0).abs().max((2.0 * t1 - 1.0).abs());
     Quality {
         firmness_deg,
-        balance: 1.0 - (2.0 * t - 1.0).abs(),
+        balance: 1.0 - off,
     }
 }
 

@@ -32,10 +32,11 @@
 //! assert_eq!(d.regions[i].label, Label::Grasp { plane1: Feature::Edge(0), plane2: Feature::Vertex(2) });
 //! ```
 
+use crate::cof::CofRegion;
 use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
 use crate::numeric::{norm360, FrictionAngles};
 use crate::part::Part;
-use crate::push::{push_stability_regions, PushRegion};
+use crate::push::{push_stability_regions_under, PushRegion};
 use crate::region::Region;
 use crate::squeeze::{seek_avoidance_robust, Seek, SeekAvoidance};
 
@@ -49,6 +50,8 @@ use crate::squeeze::{seek_avoidance_robust, Seek, SeekAvoidance};
 pub struct Ingredients {
     /// The friction angles, degrees.
     pub friction: FrictionAngles,
+    /// Where the COF may be ([`crate::cof`]).
+    pub cof: CofRegion,
     /// The push-stability diagram (plane #1), guaranteed for the whole friction interval.
     pub push: Diagram,
     /// Its edge regions, each unwrapped around its edge-flat line.
@@ -74,7 +77,14 @@ impl Ingredients {
     /// during a motion): robust push flow and squeeze basins, and every combined diagram built
     /// from it holds for the whole interval ([`crate::outcomes`]).
     pub fn robust(part: &Part, friction: FrictionAngles) -> Ingredients {
-        let (push, push_regions) = push_stability_regions(part, friction);
+        Ingredients::under(part, friction, CofRegion::Point)
+    }
+
+    /// Analyse `part` for every friction angle of `friction` and every COF in `cof` (validated
+    /// against the part: [`CofRegion::validate`]). Squeezing does not involve the COF; pushing
+    /// takes each band's extreme rays to the region.
+    pub fn under(part: &Part, friction: FrictionAngles, cof: CofRegion) -> Ingredients {
+        let (push, push_regions) = push_stability_regions_under(part, friction, &cof);
         let squeeze = seek_avoidance_robust(part, friction);
         let squeeze_lo = if friction.is_fixed() {
             squeeze.clone()
@@ -83,6 +93,7 @@ impl Ingredients {
         };
         Ingredients {
             friction,
+            cof,
             push,
             push_regions,
             squeeze,
@@ -91,9 +102,11 @@ impl Ingredients {
         }
     }
 
-    /// `true` when the friction is an interval of positive width.
+    /// `true` when the push flow has indeterminate strips: a friction interval of positive
+    /// width, or a COF region. The push-grasp and offset diagrams are then built from outcome
+    /// sets ([`crate::outcomes`]); otherwise from the push regions' unions.
     pub fn is_interval(&self) -> bool {
-        !self.friction.is_fixed()
+        !self.friction.is_fixed() || !self.cof.is_point()
     }
 
     /// The same analysis with edges `avoid` (0-based) untouchable: no move may lie a finger

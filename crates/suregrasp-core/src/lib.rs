@@ -6,7 +6,7 @@
 //!
 //! | module | what | paper |
 //! |---|---|---|
-//! | [`analysis`] | one request: a part and a spec (friction, bounds, untouchable edges); its diagrams, plan, answers | — |
+//! | [`analysis`] | one request: a part and a spec (friction, bounds, COF region, untouchable edges); its diagrams, plan, answers | — |
 //! | [`numeric`] | orientation predicate, angle normalisation, named tolerances, friction angles | — |
 //! | [`part`] | the part, renumbered to the paper's convention | Section II, Figure 6 |
 //! | [`feature`] | vertices and edges in the paper's names | Figure 6 |
@@ -18,6 +18,7 @@
 //! | [`squeeze`] | wedging, seek lines, avoidance regions, squeeze basins | Section IV, Figures 34-43 |
 //! | [`grasp`] | offset-grasp, squeeze-grasp, push-grasp diagrams; untouchable edges | Sections IV-V, VII; Figures 44-46, 58 |
 //! | [`outcomes`] | outcome sets under a friction interval: exact push-grasp and offset-grasp regions | Section VI |
+//! | [`cof`] | a centre of friction known only to a region (disk, convex polygon): its support lines per push band | Section VI (the COF it takes as known), Figure 13 |
 //! | [`uncertainty`] | guaranteed regions under friction, orientation and direction error | Section VI, Figures 3, 59-65 |
 //! | [`decision`] | grasp firmness and balance, ranking | Section VII |
 //! | [`plan`] | every diagram and the best move of each grasp | Section VII |
@@ -39,6 +40,7 @@
 //! ```
 
 pub mod analysis;
+pub mod cof;
 pub mod contact_pairs;
 pub mod decision;
 pub mod diagram;

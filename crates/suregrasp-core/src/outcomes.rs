@@ -198,7 +198,7 @@ fn regions(part: &Part, a: &Ingredients, offset: bool) -> Vec<(usize, Region)> {
     // Events: where a band's alpha sets change form, and 90 (None).
     let mut events: Vec<(f64, Option<usize>)> = vec![(90.0, None)];
     for (i, b) in w.bands.iter().enumerate() {
-        for d in [b.lo - b.phi_c + 90.0, b.hi - b.phi_c + 90.0] {
+        for d in b.form_deltas() {
             if d > ANGLE_TOL_DEG && d < 180.0 - ANGLE_TOL_DEG {
                 events.push((d, Some(i)));
             }
@@ -336,8 +336,10 @@ fn emit(
         }
     }
     cuts.sort_by(f64::total_cmp);
-    let lower = |d: f64| lo_a.map_or(sub.lo, |a| band.t_at(d, a));
-    let upper = |d: f64| up_a.map_or(sub.hi, |a| band.t_at(d, a));
+    // Above every downward failure's T for every COF (its highest), below every upward one's
+    // (its lowest).
+    let lower = |d: f64| lo_a.map_or(sub.lo, |a| band.t_at(d, a, true));
+    let upper = |d: f64| up_a.map_or(sub.hi, |a| band.t_at(d, a, false));
     for c in cuts.windows(2) {
         let (u0, u1) = (c[0], c[1]);
         if u1 - u0 <= ANGLE_TOL_DEG {

@@ -443,6 +443,19 @@ impl Part {
         Ok(Part { mu, ..self.clone() })
     }
 
+    /// The same part with its COF at `cof` (numbering and input indices unchanged).
+    ///
+    /// # Errors
+    ///
+    /// As [`Part::new`] for a COF outside the part or on its boundary.
+    pub fn with_cof(&self, cof: [f64; 2]) -> Result<Part, PartError> {
+        Part::new(&self.name, &self.vertices, Some(cof), self.mu)?;
+        Ok(Part {
+            cof,
+            ..self.clone()
+        })
+    }
+
     /// The part's name.
     pub fn name(&self) -> &str {
         &self.name

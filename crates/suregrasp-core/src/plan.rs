@@ -72,7 +72,7 @@
 //! ```
 
 use crate::analysis::{Analysis, Spec};
-use crate::decision::{compare, decide, quality, Decider, Quality, MARGIN_STEP_DEG};
+use crate::decision::{compare, decide, quality_under, Decider, Quality, MARGIN_STEP_DEG};
 use crate::diagram::{Diagram, DiagramKind, Label, Move};
 use crate::grasp::Ingredients;
 use crate::numeric::{norm180, norm360};
@@ -205,7 +205,7 @@ fn candidates(part: &Part, d: &Diagram, a: &Ingredients, alpha_lo: f64) -> Vec<C
                     phi: norm360(best.phi),
                 },
                 margin_deg: best.margin,
-                quality: quality(part, seek, alpha_lo),
+                quality: quality_under(part, seek, alpha_lo, &a.cof),
                 rank: 0,
                 overall_rank: 0,
             })

@@ -47,6 +47,7 @@
 //! }
 //! ```
 
+use crate::cof::CofRegion;
 use crate::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, LabelledRegion};
 use crate::numeric::{norm360, FrictionAngles, ANGLE_TOL_DEG};
 use crate::part::Part;
@@ -56,7 +57,7 @@ use std::collections::BTreeSet;
 mod band;
 
 use band::Switch;
-pub use band::{bands, bands_robust, Band};
+pub use band::{bands, bands_robust, bands_under, Band};
 
 /// One side of a region over a piece of delta: `c` of `band`, plus `shift` (0 or +-360).
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -211,10 +212,27 @@ pub struct PushRegion {
     pub traps: Vec<Trapezoid>,
 }
 
+/// The push-stability diagram guaranteed for every friction angle in `alpha` and every COF in
+/// `cof` ([`crate::cof`]): exact, since each region's conditions are on one band each.
+pub fn push_stability_under(part: &Part, alpha: FrictionAngles, cof: &CofRegion) -> Diagram {
+    push_stability_regions_under(part, alpha, cof).0
+}
+
 /// [`push_stability_robust`] and each edge's region unwrapped around its edge-flat line.
 pub fn push_stability_regions(part: &Part, alpha: FrictionAngles) -> (Diagram, Vec<PushRegion>) {
+    push_stability_regions_under(part, alpha, &CofRegion::Point)
+}
+
+/// [`push_stability_under`] and each edge's region unwrapped around its edge-flat line.
+pub fn push_stability_regions_under(
+    part: &Part,
+    alpha: FrictionAngles,
+    cof: &CofRegion,
+) -> (Diagram, Vec<PushRegion>) {
     let (alpha_lo, alpha_hi) = (alpha.lo, alpha.hi);
-    let bands = bands_robust(part, alpha);
+    let bands = bands_under(part, alpha, cof);
+    // One friction value and a known COF: every band's boundary is one line.
+    let single = alpha_lo == alpha_hi && bands.iter().all(Band::cof_known);
     let n = bands.len();
     let mut sweep = Sweep {
         bands: &bands,
@@ -246,8 +264,8 @@ pub fn push_stability_regions(part: &Part, alpha: FrictionAngles) -> (Diagram, V
                 events.push((d, b, p));
             }
         }
-        if alpha_lo != alpha_hi {
-            for d in [band.lo - band.phi_c + 90.0, band.hi - band.phi_c + 90.0] {
+        if !single {
+            for d in band.form_deltas() {
                 if d > 0.0 && d < 180.0 {
                     events.push((d, b, Prop::Form));
                 }
@@ -439,13 +457,13 @@ pub fn push_stability_regions(part: &Part, alpha: FrictionAngles) -> (Diagram, V
                     },
                 };
                 // A divergent line is the top of one region and the bottom of the next; with a
-                // friction interval the two differ and both are drawn.
+                // friction interval (or a COF region) the two differ and both are drawn.
                 boundaries.push(Boundary::wrapped(
                     BoundaryKind::Divergent,
                     [t.d0, t.hi0],
                     [t.d1, t.hi1],
                 ));
-                if alpha_lo != alpha_hi {
+                if !single {
                     boundaries.push(Boundary::wrapped(
                         BoundaryKind::Divergent,
                         [t.d0, t.lo0],

@@ -11,55 +11,13 @@ use rand::{Rng, SeedableRng};
 use suregrasp_core::diagram::{DiagramKind, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
-use suregrasp_oracle::squeeze::{simulate_squeeze, squeeze_from, Delay, Plane, SqueezeResult};
-use suregrasp_oracle::{push_for, Pushed};
 
 mod common;
-use common::{agrees, random_part, random_uncertainty};
+use common::{agrees, executions, random_part, random_uncertainty};
 
 /// Moves closer than this (max-norm, degrees) to their guaranteed region's outline are not
 /// checked: the grid's corners then lie on the nominal outline, where rounding decides.
 const MARGIN_DEG: f64 = 0.5;
-
-/// Every execution of the move `(delta, phi)` at friction `mu` that `kind` promises, and its
-/// outcome.
-fn outcomes(
-    kind: DiagramKind,
-    part: &Part,
-    mu: f64,
-    delta: f64,
-    phi: f64,
-    rng: &mut StdRng,
-) -> Vec<(Plane, Option<Delay>, SqueezeResult)> {
-    let (v, c) = (part.vertices(), part.cof());
-    let firsts: &[Plane] = match kind {
-        DiagramKind::OffsetGrasp => &[Plane::One],
-        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
-        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
-        DiagramKind::PushGrasp => &[],
-        _ => return vec![(Plane::One, None, squeeze_from(v, mu, phi))],
-    };
-    let mut runs: Vec<(Plane, Delay)> = Vec::new();
-    if kind == DiagramKind::PushGrasp {
-        runs.push((Plane::One, Delay::UntilSettled));
-    }
-    for &f in firsts {
-        let (p, d) = match f {
-            Plane::One => (phi, delta),
-            Plane::Two => ((phi + 180.0).rem_euclid(360.0), 180.0 - delta),
-        };
-        let whole = match push_for(v, c, mu, p, d, f64::INFINITY) {
-            Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
-            _ => 360.0,
-        };
-        runs.push((f, Delay::Rotation(0.0)));
-        runs.push((f, Delay::Rotation(rng.random::<f64>() * whole)));
-        runs.push((f, Delay::UntilSettled));
-    }
-    runs.into_iter()
-        .map(|(f, d)| (f, Some(d), simulate_squeeze(v, c, mu, phi, delta, f, d)))
-        .collect()
-}
 
 proptest! {
     #![proptest_config(Config {
@@ -99,7 +57,7 @@ proptest! {
                         let dd = delta + u.delta * (a as f64 - 1.0);
                         let pp = phi + u.phi_total() * (b as f64 - 1.0);
                         for &mu in &mus {
-                            for (first, delay, got) in outcomes(kind, &part, mu, dd, pp, &mut rng) {
+                            for (first, delay, got) in executions(kind, &part, part.cof(), mu, dd, pp, &mut rng) {
                                 prop_assert!(agrees(want, final_phi, got),
                                     "{:?}: move ({}, {}) labelled {:?}: start ({}, {}) mu {} {:?} first, {:?}: {:?}; {:?}",
                                     kind, delta, phi, want, dd, pp, mu, first, delay, got, u);
@@ -160,7 +118,7 @@ proptest! {
                 }
                 let (want, final_phi) = (d.regions[i].label, d.regions[i].final_phi);
                 for &mu in &mus {
-                    for (first, delay, got) in outcomes(kind, &part, mu, delta, phi, &mut rng) {
+                    for (first, delay, got) in executions(kind, &part, part.cof(), mu, delta, phi, &mut rng) {
                         prop_assert!(agrees(want, final_phi, got),
                             "{:?}: move ({}, {}) labelled {:?}: mu {} {:?} first, {:?}: {:?}; trap at {} (mu {})",
                             kind, delta, phi, want, mu, first, delay, got, trap_phi, mu_c);
@@ -207,7 +165,7 @@ proptest! {
                 }
                 let (want, final_phi) = (d.regions[i].label, d.regions[i].final_phi);
                 for &mu in &mus {
-                    for (first, delay, got) in outcomes(kind, &part, mu, delta, phi, &mut rng) {
+                    for (first, delay, got) in executions(kind, &part, part.cof(), mu, delta, phi, &mut rng) {
                         prop_assert!(agrees(want, final_phi, got),
                             "{:?}: indeterminate push ({}, {}) labelled {:?}: mu {} {:?} first, {:?}: {:?}",
                             kind, delta, phi, want, mu, first, delay, got);
@@ -258,7 +216,15 @@ fn seek_line_at_the_start_of_an_avoidance_region_keeps_its_push_grasp() {
             "({delta}, {phi})"
         );
         for mu in [0.15, 0.2, 0.25, 0.3, 0.35] {
-            for (_, _, got) in outcomes(DiagramKind::PushGrasp, &p, mu, delta, phi, &mut rng) {
+            for (_, _, got) in executions(
+                DiagramKind::PushGrasp,
+                &p,
+                p.cof(),
+                mu,
+                delta,
+                phi,
+                &mut rng,
+            ) {
                 assert!(
                     agrees(r.label, r.final_phi, got),
                     "({delta}, {phi}) mu {mu}: {got:?}"

@@ -24,7 +24,7 @@
 //! let bytes = shapes::example_file("wedge.stl").unwrap();
 //! let wedge = Mesh::from_stl(&bytes[..], Unit::Mm).unwrap();
 //! let com = mass_properties(&wedge).centre_of_mass;
-//! let req = PoseRequest { band: None, uncertainty: Uncertainty::exact(0.3), table_mu_max: 0.5, avoid: vec![] };
+//! let req = PoseRequest { band: None, uncertainty: Uncertainty::exact(0.3), table_mu_max: 0.5, avoid: vec![], cof_radius_mm: 0.0 };
 //! let plans = plan_poses("wedge", &wedge, com, &req).unwrap();
 //! assert!(!plans.is_empty());
 //! let p = &plans[0];
@@ -37,6 +37,7 @@ use crate::poses::{stable_poses, Pose};
 use crate::tipping;
 use crate::Mesh;
 use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::Label;
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::Plan;
@@ -54,6 +55,9 @@ pub struct PoseRequest {
     /// Untouchable edges of each pose's planar part (0-based; empty for meshes in practice: the
     /// edges differ from pose to pose).
     pub avoid: Vec<usize>,
+    /// The COF is known only to within this distance (millimetres) of the centre of mass's
+    /// projection (0: exactly there; see [`crate::outline`] for why it is an assumption).
+    pub cof_radius_mm: f64,
 }
 
 /// The tipping verdict of one candidate.
@@ -147,8 +151,16 @@ fn plan_pose(
     let analysis = Analysis::new(
         &part,
         &Spec {
-            uncertainty: req.uncertainty,
             avoid: req.avoid.clone(),
+            cof: if req.cof_radius_mm > 0.0 {
+                CofRegion::Disk {
+                    center: part.cof(),
+                    radius: req.cof_radius_mm,
+                }
+            } else {
+                CofRegion::Point
+            },
+            ..Spec::under(req.uncertainty)
         },
     )
     .map_err(|e| e.to_string())?;
@@ -205,6 +217,7 @@ mod tests {
             uncertainty: Uncertainty::exact(0.3),
             table_mu_max: table_mu,
             avoid: vec![],
+            cof_radius_mm: 0.0,
         }
     }
 

@@ -41,6 +41,7 @@ use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label, Location};
 use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
@@ -177,6 +178,42 @@ pub struct Sample {
     pub label: Option<Label>,
     /// Max-norm distance to the nearest boundary of the move's region, degrees (0 outside).
     pub margin_deg: f64,
+    /// The COF this move is simulated with, when the COF is only known to a region
+    /// ([`draw_cofs`]); absent: the part's own.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cof: Option<[f64; 2]>,
+}
+
+/// Give every sample a COF drawn in `region` (deterministic from `seed`): a third on the
+/// region's boundary (where the bounds are reached), the rest uniform inside.
+pub fn draw_cofs(samples: &mut [Sample], part: &Part, region: &CofRegion, seed: u64) {
+    if region.is_point() {
+        return;
+    }
+    let mut rng = Rng::new(seed ^ 0xC0F0_C0F0_C0F0_C0F0);
+    let boundary = region.sample_boundary(part.cof(), 48);
+    for s in samples {
+        s.cof = Some(if rng.unit() < 1.0 / 3.0 {
+            // (Index 0 is the centre.)
+            boundary[1 + (rng.next_u64() as usize) % (boundary.len() - 1)]
+        } else {
+            region.point_at(part.cof(), rng.unit(), rng.unit())
+        });
+    }
+}
+
+/// Every diagram of `part` guaranteed for every COF in `region` (at the part's friction), in
+/// the order of [`diagrams`].
+pub fn diagrams_under(part: &Part, region: &CofRegion) -> Vec<Diagram> {
+    let a = suregrasp_core::analysis::Analysis::new(
+        part,
+        &suregrasp_core::analysis::Spec {
+            cof: region.clone(),
+            ..suregrasp_core::analysis::Spec::nominal(part)
+        },
+    )
+    .expect("a validated COF region");
+    a.diagrams()
 }
 
 /// Draw `n` moves of `diagram` from `seed` (fixed table friction if `table_mu` is given).
@@ -256,6 +293,7 @@ pub fn sample_moves(diagram: &Diagram, n: usize, seed: u64, table_mu: Option<f64
             predicted: label_name(label),
             label,
             margin_deg: margin,
+            cof: None,
         });
     };
     let cap = 10_000 * n.max(1);
@@ -463,6 +501,14 @@ pub fn run_trials(
                 }
                 let s = &samples[i];
                 let t0 = Instant::now();
+                let moved;
+                let part = match s.cof {
+                    None => part,
+                    Some(c) => {
+                        moved = part.with_cof(c).expect("a COF drawn inside the part");
+                        &moved
+                    }
+                };
                 let r = simulate(
                     part,
                     &Move {

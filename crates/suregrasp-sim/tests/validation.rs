@@ -88,3 +88,44 @@ fn every_shipped_part_agrees_more_than_3_degrees_inside_its_regions() {
         assert_deep_agreement(&shipped(text), samples(100), 1);
     }
 }
+
+/// Issue 12: the triangle with its COF known only to a 0.3-unit disk. The diagrams guaranteed
+/// for the disk, each move simulated with a COF drawn in it (a third on the boundary): every
+/// move more than NEAR_DEG inside its region agrees, for the push and for push-grasp.
+#[test]
+fn a_cof_disk_agrees_more_than_3_degrees_inside_its_regions() {
+    use suregrasp_core::cof::CofRegion;
+    use suregrasp_sim::validate::{diagrams_under, draw_cofs};
+    let part = shipped(TRIANGLE);
+    let region = CofRegion::Disk {
+        center: part.cof(),
+        radius: 0.3,
+    };
+    let all = diagrams_under(&part, &region);
+    for (k, d) in all.iter().enumerate() {
+        if !matches!(
+            d.kind,
+            suregrasp_core::diagram::DiagramKind::PushStability
+                | suregrasp_core::diagram::DiagramKind::PushGrasp
+        ) {
+            continue;
+        }
+        let mut s = sample_moves(d, samples(16), 20261218 + k as u64, None);
+        draw_cofs(&mut s, &part, &region, 7 + k as u64);
+        assert!(s.iter().all(|m| m.cof.is_some()));
+        let trials: Vec<Trial> = run_trials(&part, &s, &Settings::default(), 2, &|| {})
+            .unwrap()
+            .into_iter()
+            .map(|(t, _)| t)
+            .collect();
+        let v = DiagramValidation::new(d.kind.name(), trials);
+        let bad: Vec<&Trial> = v
+            .disagreements
+            .iter()
+            .filter(|t| t.sample.margin_deg > NEAR_DEG)
+            .collect();
+        assert!(bad.is_empty(), "{}: {bad:#?}", d.kind.name());
+        assert!(v.deep >= 6, "{}: {} deep moves", d.kind.name(), v.deep);
+        assert_eq!(v.deep, v.deep_agree);
+    }
+}

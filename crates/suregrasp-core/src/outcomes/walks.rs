@@ -6,13 +6,37 @@ use super::{bound, Alphas, Sink, SubBand, Target};
 use crate::grasp::Ingredients;
 use crate::numeric::{norm360, ANGLE_TOL_DEG};
 use crate::part::Part;
-use crate::push::{bands_robust, Band};
+use crate::push::{bands_under, Band};
+
+/// A band's flow property at a delta, as friction angles: those for which it holds for some
+/// COF of the region (`maybe`) and for every COF (`sure`, within `maybe`). With a known COF
+/// the two are equal.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub(super) struct Sets {
+    maybe: Option<Alphas>,
+    sure: Option<Alphas>,
+}
+
+impl Sets {
+    fn up(b: &Band, probe: f64) -> Sets {
+        Sets {
+            maybe: b.up_alphas(probe),
+            sure: b.sure_up_alphas(probe),
+        }
+    }
+    fn down(b: &Band, probe: f64) -> Sets {
+        Sets {
+            maybe: b.down_alphas(probe),
+            sure: b.sure_down_alphas(probe),
+        }
+    }
+}
 
 /// Per delta strip: each band's alpha sets, and jump tables to the next band where a walk
 /// has something to decide.
 pub(super) struct Strip {
-    up: Vec<Option<Alphas>>,
-    dn: Vec<Option<Alphas>>,
+    up: Vec<Sets>,
+    dn: Vec<Sets>,
     /// For each edge position, the nearest position at or below it where a downward walk
     /// stops to decide, with the unwrapping shift and the number of edges passed.
     jump_dn: Vec<Option<(usize, f64, usize)>>,
@@ -35,7 +59,7 @@ pub(super) struct Walker<'a> {
 impl<'a> Walker<'a> {
     pub(super) fn new(part: &Part, a: &'a Ingredients) -> Walker<'a> {
         let (a_lo, a_hi) = (a.friction.lo, a.friction.hi);
-        let bands = bands_robust(part, a.friction);
+        let bands = bands_under(part, a.friction, &a.cof);
         let n = bands.len();
         let xi_pos: Vec<f64> = bands.iter().map(|b| b.lo).collect();
         let mut forbidden_edge = vec![false; n];
@@ -79,25 +103,25 @@ impl<'a> Walker<'a> {
     }
 
     /// The alpha sets of every band at `probe`.
-    fn alpha_sets(&self, probe: f64) -> (Vec<Option<Alphas>>, Vec<Option<Alphas>>) {
+    fn alpha_sets(&self, probe: f64) -> (Vec<Sets>, Vec<Sets>) {
         (
-            self.bands.iter().map(|b| b.up_alphas(probe)).collect(),
-            self.bands.iter().map(|b| b.down_alphas(probe)).collect(),
+            self.bands.iter().map(|b| Sets::up(b, probe)).collect(),
+            self.bands.iter().map(|b| Sets::down(b, probe)).collect(),
         )
     }
 
     /// The jump tables for explicit walks over the alpha sets `up`, `dn`.
-    fn strip_from(&self, up: &[Option<Alphas>], dn: &[Option<Alphas>]) -> Strip {
+    fn strip_from(&self, up: &[Sets], dn: &[Sets]) -> Strip {
         let n = self.n;
         let (up, dn) = (up.to_vec(), dn.to_vec());
         let below = |p: usize| (p + n - 1) % n;
         let stop_dn = |p: usize| {
             self.forbidden_edge[p]
-                || up[below(p)].is_some()
+                || up[below(p)].maybe.is_some()
                 || !self.forbidden_inside[below(p)].is_empty()
         };
         let stop_up = |p: usize| {
-            self.forbidden_edge[p] || dn[p].is_some() || !self.forbidden_inside[p].is_empty()
+            self.forbidden_edge[p] || dn[p].maybe.is_some() || !self.forbidden_inside[p].is_empty()
         };
         let mut jump_dn = vec![None; n];
         if let Some(s0) = (0..n).find(|&p| stop_dn(p)) {
@@ -149,6 +173,22 @@ impl<'a> Walker<'a> {
         (caught, self.nonempty(rest).then_some(rest))
     }
 
+    /// `c` against a band's sets: the friction angles for which the walk may stop here (for
+    /// some COF), and those for which it may go on (not for every COF). With a known COF the
+    /// two are disjoint; with a region they overlap, and a walk's pieces with them: a friction
+    /// angle's outcomes are every piece holding it.
+    fn catch(&self, c: Alphas, sets: Sets) -> (Option<Alphas>, Option<Alphas>) {
+        let Some(maybe) = sets.maybe else {
+            return (None, Some(c));
+        };
+        let (caught, rest) = self.split(c, maybe);
+        match sets.sure {
+            _ if sets.sure == sets.maybe => (caught, rest),
+            Some(sure) => (caught, self.split(c, sure).1),
+            None => (caught, Some(c)),
+        }
+    }
+
     /// Where a push from band `v` turning down ends, for each part of the friction interval.
     pub(super) fn walk_down(&self, s: &Strip, v: usize, out: &mut Vec<(Alphas, Sink)>) {
         let n = self.n;
@@ -167,8 +207,8 @@ impl<'a> Walker<'a> {
                 return;
             }
             let w = (p + n - 1) % n;
-            if let Some(u) = s.up[w] {
-                let (caught, rest) = self.split(cur, u);
+            if s.up[w].maybe.is_some() {
+                let (caught, rest) = self.catch(cur, s.up[w]);
                 if let Some(k) = caught {
                     out.push((k, Sink::Edge { pos: p, shift }));
                 }
@@ -208,8 +248,8 @@ impl<'a> Walker<'a> {
                 out.push((cur, Sink::Fail));
                 return;
             }
-            if let Some(d) = s.dn[p] {
-                let (caught, rest) = self.split(cur, d);
+            if s.dn[p].maybe.is_some() {
+                let (caught, rest) = self.catch(cur, s.dn[p]);
                 if let Some(k) = caught {
                     out.push((k, Sink::Edge { pos: p, shift }));
                 }
@@ -291,8 +331,8 @@ impl<'a> Walker<'a> {
 /// (for one alpha the walk stops at the first edge stable for it), so a change of one band's
 /// alpha sets changes the walks only from its edge to the next edge that catches every alpha.
 pub(super) struct Flows {
-    up: Vec<Option<Alphas>>,
-    dn: Vec<Option<Alphas>>,
+    up: Vec<Sets>,
+    dn: Vec<Sets>,
     fd: Vec<Walk>,
     fu: Vec<Walk>,
     /// Positions whose walk does not depend on the next one (every alpha decided there).
@@ -325,10 +365,7 @@ impl Walker<'_> {
             return (vec![(self.full(), Sink::Fail)], true);
         }
         let w = (p + n - 1) % n;
-        let (caught, rest) = match f.up[w] {
-            Some(u) => self.split(self.full(), u),
-            None => (None, Some(self.full())),
-        };
+        let (caught, rest) = self.catch(self.full(), f.up[w]);
         let mut out: Walk = caught
             .map(|c| (c, Sink::Edge { pos: p, shift: 0.0 }))
             .into_iter()
@@ -349,10 +386,7 @@ impl Walker<'_> {
         if self.forbidden_edge[p] {
             return (vec![(self.full(), Sink::Fail)], true);
         }
-        let (caught, rest) = match f.dn[p] {
-            Some(d) => self.split(self.full(), d),
-            None => (None, Some(self.full())),
-        };
+        let (caught, rest) = self.catch(self.full(), f.dn[p]);
         let mut out: Walk = caught
             .map(|c| (c, Sink::Edge { pos: p, shift: 0.0 }))
             .into_iter()
@@ -441,8 +475,8 @@ impl Walker<'_> {
     pub(super) fn update(&self, f: &mut Flows, bands: &[usize], probe: f64) -> Vec<usize> {
         let n = self.n;
         for &b in bands {
-            f.up[b] = self.bands[b].up_alphas(probe);
-            f.dn[b] = self.bands[b].down_alphas(probe);
+            f.up[b] = Sets::up(&self.bands[b], probe);
+            f.dn[b] = Sets::down(&self.bands[b], probe);
         }
         let all = || (0..n).collect::<Vec<_>>();
         if bands.len() != 1 {

@@ -2,6 +2,7 @@
 //! the part turns clockwise or counter-clockwise, for one friction value or an interval, and
 //! when (in delta) each band's flow properties switch.
 
+use crate::cof::CofRegion;
 use crate::numeric::{cw_angle, FrictionAngles};
 use crate::part::Part;
 
@@ -61,6 +62,10 @@ impl Switch {
 /// a strip: the part surely turns down below `t_min` and surely up above `t_max`, and either
 /// way in between (the robust flow: `T` is nondecreasing in the friction cone's reach on each
 /// side). With one friction value both are the nominal `T_V`.
+///
+/// With a COF region ([`crate::cof`]) `phi_c` ranges over `[phi_c_lo, phi_c_hi]` (the extreme
+/// rays from the vertex to the region) and `T` is nondecreasing in it: "surely down" takes
+/// `phi_c_lo`, "surely up" `phi_c_hi`.
 #[derive(Copy, Clone, Debug)]
 pub struct Band {
     /// 0-based vertex index in the paper's numbering.
@@ -71,6 +76,10 @@ pub struct Band {
     pub hi: f64,
     /// Plane orientation whose normal points at the COF, in the band's branch.
     pub phi_c: f64,
+    /// The lowest `phi_c` over the COF region (`phi_c` for a known COF).
+    pub phi_c_lo: f64,
+    /// The highest.
+    pub phi_c_hi: f64,
     alpha_lo: f64,
     alpha_hi: f64,
     /// Surely down just above `lo` (`t_min > lo`).
@@ -84,28 +93,38 @@ pub struct Band {
 }
 
 impl Band {
-    fn new(vertex: usize, lo: f64, hi: f64, phi_c: f64, alpha_lo: f64, alpha_hi: f64) -> Band {
+    fn new(vertex: usize, lo: f64, hi: f64, phi_c: [f64; 3], alpha: FrictionAngles) -> Band {
+        let [phi_c, c_lo, c_hi] = phi_c;
+        let (alpha_lo, alpha_hi) = (alpha.lo, alpha.hi);
         Band {
             vertex,
             lo,
             hi,
             phi_c,
+            phi_c_lo: c_lo,
+            phi_c_hi: c_hi,
             alpha_lo,
             alpha_hi,
-            sure_down: Switch::above(phi_c, alpha_hi, alpha_lo, lo),
-            maybe_down: Switch::above(phi_c, alpha_lo, alpha_hi, lo),
-            sure_up: Switch::below(phi_c, alpha_lo, alpha_hi, hi),
-            maybe_up: Switch::below(phi_c, alpha_hi, alpha_lo, hi),
+            sure_down: Switch::above(c_lo, alpha_hi, alpha_lo, lo),
+            maybe_down: Switch::above(c_hi, alpha_lo, alpha_hi, lo),
+            sure_up: Switch::below(c_hi, alpha_lo, alpha_hi, hi),
+            maybe_up: Switch::below(c_lo, alpha_hi, alpha_lo, hi),
         }
+    }
+    /// `true` when the COF is known (`phi_c` one value).
+    pub fn cof_known(&self) -> bool {
+        self.phi_c_lo == self.phi_c_hi
     }
     /// Below `t_min` the part turns clockwise (phi decreases) for every friction in the
     /// interval.
     pub fn t_min(&self, delta: f64) -> f64 {
-        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha_hi, self.phi_c + self.alpha_lo)
+        let c = self.phi_c_lo;
+        (delta + c - 90.0).clamp(c - self.alpha_hi, c + self.alpha_lo)
     }
     /// Above `t_max` the part turns counter-clockwise for every friction in the interval.
     pub fn t_max(&self, delta: f64) -> f64 {
-        (delta + self.phi_c - 90.0).clamp(self.phi_c - self.alpha_lo, self.phi_c + self.alpha_hi)
+        let c = self.phi_c_hi;
+        (delta + c - 90.0).clamp(c - self.alpha_lo, c + self.alpha_hi)
     }
     /// The nominal rotation boundary `T_V(delta)` (equal to `t_min` and `t_max` for a single
     /// friction value): below it the part turns clockwise, above it counter-clockwise.
@@ -121,35 +140,68 @@ impl Band {
         self.t_max(delta).clamp(self.lo, self.hi)
     }
     /// The friction angles of the interval for which the band turns down just above its
-    /// bottom at `delta` (`T > lo`), as a closed interval, or `None`. At a fixed delta the
-    /// condition is a half-line in alpha: `alpha > lo - phi_c` when `delta + phi_c - 90 > lo`,
-    /// else `alpha < phi_c - lo` (the clamp's lower or upper limit decides).
-    pub(crate) fn down_alphas(&self, delta: f64) -> Option<(f64, f64)> {
-        let x = delta + self.phi_c - 90.0;
+    /// bottom at `delta` (`T > lo`), as a closed interval, or `None`, with `phi_c` at `c`. At a
+    /// fixed delta the condition is a half-line in alpha: `alpha > lo - c` when
+    /// `delta + c - 90 > lo`, else `alpha < c - lo` (the clamp's lower or upper limit decides).
+    fn down_alphas_at(&self, delta: f64, c: f64) -> Option<(f64, f64)> {
+        let x = delta + c - 90.0;
         if x > self.lo {
-            let c = self.lo - self.phi_c;
-            (c < self.alpha_hi).then(|| (c.max(self.alpha_lo), self.alpha_hi))
+            let k = self.lo - c;
+            (k < self.alpha_hi).then(|| (k.max(self.alpha_lo), self.alpha_hi))
         } else {
-            let c = self.phi_c - self.lo;
-            (c > self.alpha_lo).then(|| (self.alpha_lo, c.min(self.alpha_hi)))
+            let k = c - self.lo;
+            (k > self.alpha_lo).then(|| (self.alpha_lo, k.min(self.alpha_hi)))
         }
     }
     /// The friction angles for which the band turns up just below its top at `delta`
-    /// (`T < hi`): `alpha > phi_c - hi` when `delta + phi_c - 90 < hi`, else
-    /// `alpha < hi - phi_c`.
-    pub(crate) fn up_alphas(&self, delta: f64) -> Option<(f64, f64)> {
-        let x = delta + self.phi_c - 90.0;
+    /// (`T < hi`) with `phi_c` at `c`: `alpha > c - hi` when `delta + c - 90 < hi`, else
+    /// `alpha < hi - c`.
+    fn up_alphas_at(&self, delta: f64, c: f64) -> Option<(f64, f64)> {
+        let x = delta + c - 90.0;
         if x < self.hi {
-            let c = self.phi_c - self.hi;
-            (c < self.alpha_hi).then(|| (c.max(self.alpha_lo), self.alpha_hi))
+            let k = c - self.hi;
+            (k < self.alpha_hi).then(|| (k.max(self.alpha_lo), self.alpha_hi))
         } else {
-            let c = self.hi - self.phi_c;
-            (c > self.alpha_lo).then(|| (self.alpha_lo, c.min(self.alpha_hi)))
+            let k = self.hi - c;
+            (k > self.alpha_lo).then(|| (self.alpha_lo, k.min(self.alpha_hi)))
         }
     }
-    /// `T_V(delta)` for the friction angle `alpha`.
-    pub(crate) fn t_at(&self, delta: f64, alpha: f64) -> f64 {
-        (delta + self.phi_c - 90.0).clamp(self.phi_c - alpha, self.phi_c + alpha)
+    /// The friction angles for which the band turns down just above its bottom at `delta` for
+    /// some COF of the region (`T` at `phi_c_hi`, the largest).
+    pub(crate) fn down_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        self.down_alphas_at(delta, self.phi_c_hi)
+    }
+    /// ... for every COF of the region (`T` at `phi_c_lo`).
+    pub(crate) fn sure_down_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        self.down_alphas_at(delta, self.phi_c_lo)
+    }
+    /// The friction angles for which the band turns up just below its top at `delta` for some
+    /// COF of the region (`T` at `phi_c_lo`, the smallest).
+    pub(crate) fn up_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        self.up_alphas_at(delta, self.phi_c_lo)
+    }
+    /// ... for every COF of the region (`T` at `phi_c_hi`).
+    pub(crate) fn sure_up_alphas(&self, delta: f64) -> Option<(f64, f64)> {
+        self.up_alphas_at(delta, self.phi_c_hi)
+    }
+    /// `T_V(delta)` for the friction angle `alpha`, with `phi_c` at its highest (`high`) or
+    /// lowest over the COF region.
+    pub(crate) fn t_at(&self, delta: f64, alpha: f64, high: bool) -> f64 {
+        let c = if high { self.phi_c_hi } else { self.phi_c_lo };
+        (delta + c - 90.0).clamp(c - alpha, c + alpha)
+    }
+    /// The deltas where the alpha sets change form (`delta + c - 90` passes `lo` or `hi`, for
+    /// `c` at either end of the COF range), in `(0, 180)` or not.
+    pub(crate) fn form_deltas(&self) -> Vec<f64> {
+        let mut v = vec![
+            self.lo - self.phi_c_lo + 90.0,
+            self.hi - self.phi_c_lo + 90.0,
+        ];
+        if !self.cof_known() {
+            v.push(self.lo - self.phi_c_hi + 90.0);
+            v.push(self.hi - self.phi_c_hi + 90.0);
+        }
+        v
     }
     /// Deltas where `c_min` or `c_max` bends, in `(0, 180)`.
     pub(super) fn bends(&self) -> impl Iterator<Item = f64> + '_ {
@@ -175,7 +227,12 @@ pub fn bands(part: &Part) -> Vec<Band> {
 
 /// The bands with the friction angle anywhere in `alpha` (degrees).
 pub fn bands_robust(part: &Part, alpha: FrictionAngles) -> Vec<Band> {
-    let (alpha_lo, alpha_hi) = (alpha.lo, alpha.hi);
+    bands_under(part, alpha, &CofRegion::Point)
+}
+
+/// The bands with the friction angle anywhere in `alpha` and the COF anywhere in `cof`
+/// ([`CofRegion::validate`]d against `part`).
+pub fn bands_under(part: &Part, alpha: FrictionAngles, cof: &CofRegion) -> Vec<Band> {
     let n = part.len();
     let e1 = sub(part.vertex(1), part.vertex(0));
     (0..n)
@@ -190,7 +247,9 @@ pub fn bands_robust(part: &Part, alpha: FrictionAngles) -> Vec<Band> {
             let beta_c = cw_angle(e1, sub(part.cof(), part.vertex(vertex)));
             let mid = 0.5 * (lo + hi);
             let phi_c = mid + crate::numeric::norm180(beta_c + 90.0 - mid);
-            Band::new(vertex, lo, hi, phi_c, alpha_lo, alpha_hi)
+            // (Clockwise ray angles add to beta, hence to phi_c; Figure 15.)
+            let (o_lo, o_hi) = cof.ray_offsets(part.cof(), part.vertex(vertex));
+            Band::new(vertex, lo, hi, [phi_c, phi_c + o_lo, phi_c + o_hi], alpha)
         })
         .collect()
 }

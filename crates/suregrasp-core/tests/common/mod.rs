@@ -8,12 +8,16 @@ use rand::rngs::StdRng;
 use rand::Rng;
 use std::ops::Range;
 use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::diagram::DiagramKind;
 use suregrasp_core::diagram::{Diagram, Label};
 use suregrasp_core::feature::Feature as CoreFeature;
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::{NoSuchEdge, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
-use suregrasp_oracle::squeeze::{Feature, SqueezeResult};
+use suregrasp_oracle::squeeze::{
+    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
+};
+use suregrasp_oracle::{push_for, Pushed};
 
 /// Random convex parts: the hull of `vertices` random points in `[-2, 2] x [-1, 1]`, area
 /// above 0.1, COF at the centroid, friction drawn from `mu`.
@@ -164,12 +168,53 @@ pub fn plan_with(part: &Part, u: &Uncertainty, avoid: &[usize]) -> Result<Plan, 
     match Analysis::new(
         part,
         &Spec {
-            uncertainty: *u,
             avoid: avoid.to_vec(),
+            ..Spec::under(*u)
         },
     ) {
         Ok(a) => Ok(a.plan()),
         Err(suregrasp_core::analysis::SpecError::NoSuchEdge(e)) => Err(e),
         Err(e) => panic!("{e}"),
     }
+}
+
+/// Every execution of the move `(delta, phi)` at friction `mu` with the COF at `c` that `kind`
+/// promises (which plane first, delays from none to until settled), and its outcome.
+pub fn executions(
+    kind: DiagramKind,
+    part: &Part,
+    c: [f64; 2],
+    mu: f64,
+    delta: f64,
+    phi: f64,
+    rng: &mut StdRng,
+) -> Vec<(Plane, Option<Delay>, SqueezeResult)> {
+    let v = part.vertices();
+    let firsts: &[Plane] = match kind {
+        DiagramKind::OffsetGrasp => &[Plane::One],
+        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
+        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
+        DiagramKind::PushGrasp => &[],
+        _ => return vec![(Plane::One, None, squeeze_from(v, mu, phi))],
+    };
+    let mut runs: Vec<(Plane, Delay)> = Vec::new();
+    if kind == DiagramKind::PushGrasp {
+        runs.push((Plane::One, Delay::UntilSettled));
+    }
+    for &f in firsts {
+        let (p, d) = match f {
+            Plane::One => (phi, delta),
+            Plane::Two => ((phi + 180.0).rem_euclid(360.0), 180.0 - delta),
+        };
+        let whole = match push_for(v, c, mu, p, d, f64::INFINITY) {
+            Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
+            _ => 360.0,
+        };
+        runs.push((f, Delay::Rotation(0.0)));
+        runs.push((f, Delay::Rotation(rng.random::<f64>() * whole)));
+        runs.push((f, Delay::UntilSettled));
+    }
+    runs.into_iter()
+        .map(|(f, d)| (f, Some(d), simulate_squeeze(v, c, mu, phi, delta, f, d)))
+        .collect()
 }
