@@ -14,6 +14,7 @@ mod request;
 mod simulate;
 mod text;
 mod validate;
+mod view;
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -65,6 +66,10 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Check the diagrams against the physics simulation on sampled moves.
     Validate(validate::ValidateArgs),
+    /// Open the interactive viewer: a local web page (on 127.0.0.1 only) with every diagram,
+    /// the answer at any move under the pointer, live uncertainty sliders, the plan's ranking
+    /// and the physics run of a move animated.
+    View(view::ViewArgs),
 }
 
 /// The diagram kinds as clap values: the core's names, each with its description.
@@ -229,6 +234,7 @@ fn main() -> ExitCode {
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),
         Command::Validate(a) => validate::validate(&a, &mut out),
+        Command::View(a) => view::view(&a, &mut out),
     };
     match result {
         Ok(code) => code,

@@ -115,9 +115,40 @@ pub(crate) fn check_cof_radius(r: Option<f64>) -> Result<Option<f64>> {
 pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
     let mu = check_uncertainty_flags(&flags.u)?;
     check_cof_radius(flags.cof_radius)?;
-    let asked = parse_edges(&flags.avoid_edge)?;
+    parse_edges(&flags.avoid_edge)?;
     let label = path.display().to_string();
-    let file = read(path, mu)?;
+    let bytes =
+        std::fs::read(path).map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
+    analysis_of_bytes(&label, &stem_of(path), &bytes, flags, mu).map(|(a, _)| a)
+}
+
+/// The request of a part file's contents `bytes` (read from disk, or dropped on the viewer's
+/// page) named `label` in messages, with the flags `flags`: every check and message of
+/// [`analysis`]. Also returns the file's warnings (printed to stderr too).
+pub(crate) fn analysis_of_text(
+    label: &str,
+    stem: &str,
+    bytes: &[u8],
+    flags: &SpecArgs,
+) -> Result<(Analysis, Vec<String>)> {
+    let mu = check_uncertainty_flags(&flags.u)?;
+    check_cof_radius(flags.cof_radius)?;
+    parse_edges(&flags.avoid_edge)?;
+    analysis_of_bytes(label, stem, bytes, flags, mu)
+}
+
+/// [`analysis_of_text`] once the flags alone were checked (`mu`: their friction interval).
+fn analysis_of_bytes(
+    label: &str,
+    stem: &str,
+    bytes: &[u8],
+    flags: &SpecArgs,
+    mu: Option<[f64; 2]>,
+) -> Result<(Analysis, Vec<String>)> {
+    let asked = parse_edges(&flags.avoid_edge)?;
+    let label = label.to_string();
+    let file = read_bytes(&label, stem, bytes, mu)?;
+    let warnings = file.warnings.iter().map(|w| w.to_string()).collect();
     let u = merged_uncertainty(&label, &file.u, &flags.u)?;
     let avoid = avoid_edges(
         &label,
@@ -138,14 +169,22 @@ pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
             disk
         }
     };
-    new_analysis(
+    let a = new_analysis(
         &file.part,
         Spec {
             uncertainty: u,
             avoid,
             cof,
         },
-    )
+    )?;
+    Ok((a, warnings))
+}
+
+/// The default part name of a file: its stem.
+pub(crate) fn stem_of(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "part".into())
 }
 
 /// The request of a built-in example part (`demo`): its file's spec, with `mu` replacing its
@@ -252,22 +291,29 @@ fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {
     let label = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
+    read_bytes(&label, &stem_of(path), &bytes, mu)
+}
+
+/// Parse and validate a part file's contents (UTF-8, a BOM allowed); `mu` replaces the file's
+/// friction.
+pub(crate) fn read_bytes(
+    label: &str,
+    stem: &str,
+    bytes: &[u8],
+    mu: Option<[f64; 2]>,
+) -> Result<partfile::Parsed> {
+    let text = std::str::from_utf8(bytes).map_err(|e| {
         // (A UTF-8 byte-order mark is fine: partfile skips it.)
-        let what = match e.as_bytes() {
+        let what = match bytes {
             [0xff, 0xfe, ..] | [0xfe, 0xff, ..] => {
                 "the file is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8"
                     .to_string()
             }
-            _ => format!("the file is not UTF-8 text ({})", e.utf8_error()),
+            _ => format!("the file is not UTF-8 text ({e})"),
         };
         bad(format!("{label}: cannot read the part file: {what}"))
     })?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "part".into());
-    build(&label, &stem, &text, mu)
+    build(label, stem, text, mu)
 }
 
 /// Read, validate and build the part in `path` for a command that uses one friction

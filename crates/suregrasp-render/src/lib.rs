@@ -158,6 +158,57 @@ const SMALL_REGION_LABEL_SIZE: f64 = 12.0;
 const WEDGED_LABEL_SIZE: f64 = 12.0;
 const SMALL_SIZE: f64 = 9.5;
 
+/// Where the `(delta, phi)` plot lies in every diagram drawing (all kinds, plain or
+/// guaranteed), in the SVG's user units (its `viewBox`): what a viewer needs to turn a pointer
+/// position into a move and a move into a mark. `delta` grows to the right from `left`, `phi`
+/// grows upwards from the plot's bottom `top + 360 * px_per_deg`, both `px_per_deg` per degree
+/// (the plot is clipped to that rectangle, `sg-plot-clip`).
+///
+/// # Example
+///
+/// ```
+/// let f = suregrasp_render::plot_frame();
+/// let [x, y] = f.to_svg(45.0, 230.0);
+/// let [delta, phi] = f.to_move(x, y);
+/// assert!((delta - 45.0).abs() < 1e-12 && (phi - 230.0).abs() < 1e-12);
+/// assert!(f.to_svg(0.0, 360.0) == [f.left, f.top]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotFrame {
+    /// The SVG x of `delta = 0`.
+    pub left: f64,
+    /// The SVG y of `phi = 360` (the top of the plot).
+    pub top: f64,
+    /// SVG units per degree, on both axes.
+    pub px_per_deg: f64,
+}
+
+impl PlotFrame {
+    /// The SVG point of the move `(delta, phi)` (phi in `[0, 360]`).
+    pub fn to_svg(&self, delta: f64, phi: f64) -> [f64; 2] {
+        [
+            self.left + delta * self.px_per_deg,
+            self.top + (360.0 - phi) * self.px_per_deg,
+        ]
+    }
+    /// The move `[delta, phi]` at the SVG point `(x, y)` (not reduced to the plot).
+    pub fn to_move(&self, x: f64, y: f64) -> [f64; 2] {
+        [
+            (x - self.left) / self.px_per_deg,
+            360.0 - (y - self.top) / self.px_per_deg,
+        ]
+    }
+}
+
+/// The plot frame of the drawings this crate makes ([`PlotFrame`]).
+pub fn plot_frame() -> PlotFrame {
+    PlotFrame {
+        left: X0,
+        top: Y0,
+        px_per_deg: SCALE,
+    }
+}
+
 fn x_of(delta: f64) -> f64 {
     X0 + delta * SCALE
 }

@@ -985,3 +985,30 @@ fn guaranteed_drawings_mark_untouchable_edges_above_the_uncertainty_legend() {
     );
     assert!(doc.contains("untouchable: e3 (input 2-0)"));
 }
+
+/// The frame a viewer maps pointer positions with is the plot every drawing clips to: the
+/// clip rectangle of a plain and of a guaranteed squeezing drawing spans (0..180) x (0..360)
+/// in the frame.
+#[test]
+fn plot_frame_is_the_clipped_plot_of_every_drawing() {
+    let tri = triangle();
+    let f = plot_frame();
+    let d = suregrasp_core::grasp::squeeze_grasp(&tri);
+    for svg in [
+        diagram_svg(&tri, &push_stability(&tri)),
+        guaranteed_svg(&tri, &d, &d, Some(([90.0, 10.0], [5.0, 5.0]))),
+    ] {
+        let at = svg.find("id=\"sg-plot-clip\"").expect("a plot clip");
+        let rect = &svg[at..at + svg[at..].find("/>").unwrap()];
+        let attr = |name: &str| -> f64 {
+            let key = format!(" {name}=\"");
+            let i = rect.find(&key).unwrap() + key.len();
+            rect[i..i + rect[i..].find('"').unwrap()].parse().unwrap()
+        };
+        let [x0, y1] = f.to_svg(0.0, 360.0);
+        let [x1, y0] = f.to_svg(180.0, 0.0);
+        assert!((attr("x") - x0).abs() < 0.01 && (attr("y") - y1).abs() < 0.01);
+        assert!((attr("width") - (x1 - x0)).abs() < 0.01);
+        assert!((attr("height") - (y0 - y1)).abs() < 0.01);
+    }
+}
