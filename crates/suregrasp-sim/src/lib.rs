@@ -152,6 +152,13 @@ pub struct Settings {
     /// Closing of the fingers after both touch beyond which a squeeze gives up unclamped
     /// (part diameters, 1).
     pub squeeze_limit: f64,
+    /// At most this much simulated time (seconds, to one step) between two snapshots after
+    /// first contact, besides their usual spacing (pushes: every 1/40 of `max_travel`;
+    /// squeezes: every 24 steps): infinite by default; the viewer's animation asks for 1/30 s.
+    /// Snapshots only read the world, so the run is the same (and the field is left out of the
+    /// settings' JSON).
+    #[serde(skip)]
+    pub snapshot_every_s: f64,
 }
 
 impl Default for Settings {
@@ -183,6 +190,7 @@ impl Default for Settings {
             squeeze_speed: 0.005,
             flat_tol_deg: 1.0,
             squeeze_limit: 1.0,
+            snapshot_every_s: f64::INFINITY,
         }
     }
 }

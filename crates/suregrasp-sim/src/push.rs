@@ -260,12 +260,13 @@ impl<'a> Run<'a> {
         self.max_gap_after_contact = self.max_gap_after_contact.max(min_gap);
         self.history.push((s, self.yaw));
         let every = (self.settings.max_travel * size / 40.0).max(1e-9);
-        let last_snap = self
+        let (last_snap, last_t) = self
             .snapshots
             .last()
-            .map(|x| x.normal_travel)
-            .unwrap_or(0.0);
-        if s - last_snap >= every {
+            .map(|x| (x.normal_travel, x.time_s))
+            .unwrap_or((0.0, 0.0));
+        let now = self.steps as f64 * self.settings.dt;
+        if s - last_snap >= every || now - last_t >= self.settings.snapshot_every_s {
             self.snapshot(scene, st.pose);
         }
         if self

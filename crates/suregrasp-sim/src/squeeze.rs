@@ -334,7 +334,10 @@ pub fn simulate_squeeze(
                 break;
             }
         }
-        if run.steps % 24 == 0 {
+        let last_t = run.snapshots.last().map_or(0.0, |x| x.time_s);
+        if run.steps % 24 == 0
+            || run.steps as f64 * settings.dt - last_t >= settings.snapshot_every_s
+        {
             run.snapshot(&scene);
         }
     }

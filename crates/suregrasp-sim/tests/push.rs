@@ -201,3 +201,68 @@ fn squeezes_are_not_available_yet_and_bad_pushes_are_refused() {
         Err(SimError::BadMove(_))
     ));
 }
+
+/// Denser snapshots (the viewer's animation) are the same run: every number of the result is
+/// unchanged, the first and last snapshots too (a squeeze's usual ones all), and no two dense
+/// ones are further apart than asked; for a push and a squeeze.
+#[test]
+fn denser_snapshots_do_not_change_the_run() {
+    let tri = triangle(1.0);
+    for motion in [Motion::Push, Motion::Squeeze] {
+        let mv = Move {
+            motion,
+            phi: if motion == Motion::Push { 230.0 } else { 10.0 },
+            delta: if motion == Motion::Push { 45.0 } else { 90.0 },
+            delay: None,
+        };
+        let friction = Friction {
+            finger_mu: tri.mu(),
+            table_mu: 0.3,
+        };
+        let plain = simulate(&tri, &mv, friction, &Settings::default()).unwrap();
+        let every = 1.0 / 30.0;
+        let dense = Settings {
+            snapshot_every_s: every,
+            ..Settings::default()
+        };
+        let dense = simulate(&tri, &mv, friction, &dense).unwrap();
+        assert_eq!(
+            (
+                plain.end,
+                plain.final_phi,
+                &plain.fingers,
+                &plain.trajectory
+            ),
+            (
+                dense.end,
+                dense.final_phi,
+                &dense.fingers,
+                &dense.trajectory
+            ),
+            "{motion:?}"
+        );
+        assert!(
+            dense.snapshots.len() > 2 * plain.snapshots.len(),
+            "{motion:?}"
+        );
+        // (A push's usual spacing counts from the last snapshot, so only its first and last
+        // are the same; a squeeze's every 24 steps are all kept.)
+        assert_eq!(plain.snapshots.first(), dense.snapshots.first());
+        assert_eq!(plain.snapshots.last(), dense.snapshots.last());
+        if motion == Motion::Squeeze {
+            for s in &plain.snapshots {
+                assert!(dense.snapshots.contains(s), "{motion:?}: {s:?}");
+            }
+        }
+        // (A push snapshots the rest pose and the first contact, then regularly.)
+        let from = if motion == Motion::Push { 1 } else { 0 };
+        for w in dense.snapshots[from..].windows(2) {
+            // (To one step of the engine.)
+            let step = Settings::default().dt;
+            assert!(
+                w[1].time_s - w[0].time_s <= every + step + 1e-9,
+                "{motion:?}: {w:?}"
+            );
+        }
+    }
+}

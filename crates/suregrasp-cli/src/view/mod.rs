@@ -59,6 +59,10 @@ const APP_CSS: &str = include_str!("assets/app.css");
 /// interactively.
 const MAX_UPLOAD: usize = 16 << 20;
 
+/// The simulated time between the animation's frames (at most; seconds): 30 frames per
+/// simulated second, snapshots of the run itself (the physics is the same run as `simulate`'s).
+const ANIMATION_FRAME_S: f64 = 1.0 / 30.0;
+
 #[derive(Args, Debug)]
 pub struct ViewArgs {
     /// The part file (JSON) to open first; others can be dropped on the page.
@@ -404,7 +408,10 @@ fn simulate(c: &Computed, r: &MoveRequest) -> Result<Value> {
             finger_mu: part.mu(),
             table_mu,
         },
-        &suregrasp_sim::Settings::default(),
+        &suregrasp_sim::Settings {
+            snapshot_every_s: ANIMATION_FRAME_S,
+            ..suregrasp_sim::Settings::default()
+        },
     )
     .map_err(crate::simulate::sim_error)?;
     let mm = res.trajectory.scale_m_per_unit * 1000.0;
