@@ -32,6 +32,7 @@ from ._errors import InputError, InternalError, PartWarning
 from ._api import (
     GRASP_TYPES,
     HAS_SIM,
+    MOTION_DIAGRAMS,
     KINDS,
     MOTIONS,
     Analysis,
@@ -62,6 +63,7 @@ __all__ = [
     "KINDS",
     "MOTIONS",
     "GRASP_TYPES",
+    "MOTION_DIAGRAMS",
     "HAS_SIM",
     "InputError",
     "InternalError",

@@ -24,6 +24,7 @@ __all__ = [
     "KINDS",
     "MOTIONS",
     "GRASP_TYPES",
+    "MOTION_DIAGRAMS",
     "HAS_SIM",
     "Part",
     "Edge",
@@ -55,6 +56,15 @@ GRASP_TYPES: Dict[str, str] = {
     "squeeze-grasp": "squeeze",
     "offset-grasp": "offset",
     "offset-grasp-plane2": "offset2",
+    "push-grasp": "push-grasp",
+}
+#: The diagram that tells what each motion does (the one :meth:`Analysis.query` locates a move
+#: in).
+MOTION_DIAGRAMS: Dict[str, str] = {
+    "push": "push-stability",
+    "squeeze": "squeeze-grasp",
+    "offset": "offset-grasp",
+    "offset2": "offset-grasp-plane2",
     "push-grasp": "push-grasp",
 }
 #: ``True`` when the physics simulation (:func:`simulate`, :func:`validate`) was built in.
@@ -146,6 +156,7 @@ class Part:
         lo, hi = _inputs.mu(mu)
         native, warns = _native.NativePart.new(n, pts.tobytes(), c, lo, hi)
         self._native = native
+        self._args = (pts.tolist(), c, mu, n)
         self._mu: Mu = lo if hi is None else (lo, hi)
         #: What was changed in the outline (hull taken, vertices dropped), in words.
         self.warnings: Tuple[str, ...] = tuple(warns)
@@ -194,6 +205,9 @@ class Part:
     def __len__(self) -> int:
         return len(self._native)
 
+    def __reduce__(self):  # pickling (e.g. to a process pool): built again from the inputs
+        return (_rebuild_part, self._args)
+
     def __repr__(self) -> str:
         return f"Part({self.name!r}: {len(self)} vertices, cof {self.cof}, mu {self.mu})"
 
@@ -210,6 +224,12 @@ class Part:
     def plan(self, spec: Optional["Spec"] = None, **kwargs: Any) -> "Plan":
         """Shorthand for ``self.analyse(spec, **kwargs).plan()``."""
         return analyse(self, spec, **kwargs).plan()
+
+
+def _rebuild_part(vertices: Any, cof: Any, mu: Any, name: str) -> Part:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", PartWarning)
+        return Part(vertices, cof, mu=mu, name=name)
 
 
 @dataclass(frozen=True)

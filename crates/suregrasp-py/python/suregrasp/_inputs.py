@@ -181,7 +181,7 @@ def mu(v: Any) -> Tuple[float, Optional[float]]:
                 )
             bounds.append(number(f"mu.{key}", v[key]))
         return bounds[0], bounds[1]
-    if isinstance(v, (list, tuple)) and not _is_number(v):
+    if isinstance(v, (list, tuple)):
         if len(v) != 2:
             raise InputError(
                 "mu",
@@ -191,7 +191,7 @@ def mu(v: Any) -> Tuple[float, Optional[float]]:
     if not _is_number(v):
         raise InputError(
             "mu",
-            f"expected a number, found {describe(v)} (for a friction interval: (min, max) or {MU_INTERVAL})",
+            f"expected a number, found {describe(v)} (for a friction interval: {MU_INTERVAL})",
         )
     return number("mu", v), None
 
