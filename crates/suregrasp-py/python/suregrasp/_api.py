@@ -11,8 +11,21 @@ import copy
 import json
 import warnings
 from dataclasses import dataclass, field
-from functools import cached_property
-from typing import Any, Dict, Iterator, List, NamedTuple, Optional, Sequence, Tuple, Union
+from typing import (
+    Any,
+    Callable,
+    Dict,
+    Generic,
+    Iterator,
+    List,
+    NamedTuple,
+    Optional,
+    Sequence,
+    Tuple,
+    TypeVar,
+    Union,
+    overload,
+)
 
 import numpy as np
 
@@ -72,6 +85,34 @@ HAS_SIM: bool = bool(_native.HAS_SIM)
 
 Vertices = Any  # a sequence of [x, y] points, an (n, 2) numpy array, or a shapely Polygon
 Mu = Union[float, Tuple[float, float], Dict[str, float]]
+
+
+_T = TypeVar("_T")
+
+
+class cached_property(Generic[_T]):  # noqa: N801 (as functools')
+    """A value computed on first access and kept in the instance (like Python 3.12's
+    ``functools.cached_property``; 3.11's holds one lock for all instances, which would make
+    threads wait on each other's conversions). Two threads may both compute it once."""
+
+    def __init__(self, f: Callable[[Any], _T]) -> None:
+        self.f = f
+        self.name = f.__name__
+        self.__doc__ = f.__doc__
+
+    def __set_name__(self, owner: Any, name: str) -> None:
+        self.name = name
+
+    @overload
+    def __get__(self, obj: None, cls: Any = None) -> "cached_property[_T]": ...
+    @overload
+    def __get__(self, obj: object, cls: Any = None) -> _T: ...
+    def __get__(self, obj: Any, cls: Any = None) -> Any:
+        if obj is None:
+            return self
+        value = self.f(obj)
+        obj.__dict__[self.name] = value
+        return value
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
