@@ -1,12 +1,13 @@
 //! The JSON documents, exactly as the command line writes them (schema `suregrasp/1`): a
 //! diagram file, the plan file (`plan --json`) and a query answer. The shapes are the core's
 //! [`suregrasp_core::report`] types; the thin wrappers below add what the CLI's
-//! `documents.rs` adds (the untouchable edges, the uncertainty) in the same order with the
+//! `documents.rs` adds (the untouchable edges, the uncertainty, the COF region) in the same order with the
 //! same rules, and the Python tests compare every document with the CLI's output byte for
 //! byte.
 
 use serde::Serialize;
 use suregrasp_core::analysis::Analysis;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::Diagram;
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::Plan;
@@ -22,6 +23,9 @@ struct DiagramDoc<'a> {
     avoided_edges: &'a [FeatureRef],
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// Where the COF may be, when it is a region.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// The plan file, plus the uncertainty when it is not exact.
@@ -31,6 +35,9 @@ struct PlanDoc {
     report: PlanReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// Where the COF may be, when it is a region.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// A query answer, plus the untouchable edges and the uncertainty when there are.
@@ -42,6 +49,9 @@ struct QueryDoc {
     avoided_edges: Vec<FeatureRef>,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// Where the COF may be, when it is a region.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<CofRegion>,
 }
 
 /// The JSON form of untouchable edges (0-based).
@@ -55,6 +65,12 @@ pub fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
 /// The uncertainty a document states: the spec's, when it is more than one coefficient.
 fn stated(a: &Analysis) -> Option<Uncertainty> {
     a.uncertain().then_some(a.spec().uncertainty)
+}
+
+/// The COF region a document states, when there is one.
+fn stated_cof(a: &Analysis) -> Option<CofRegion> {
+    let c = &a.spec().cof;
+    (!c.is_point()).then(|| c.clone())
 }
 
 /// Pretty JSON and a final newline; compact for parts drawn simplified (as the CLI).
@@ -75,6 +91,7 @@ pub fn diagram_json(a: &Analysis, diagram: &Diagram) -> serde_json::Result<Strin
         report: DiagramReport::new(part, diagram),
         avoided_edges: &avoided_refs(part, a.avoided()),
         uncertainty: stated(a),
+        cof_region: stated_cof(a),
     };
     file_text(part, &doc)
 }
@@ -85,6 +102,7 @@ pub fn plan_json(a: &Analysis, p: &Plan) -> serde_json::Result<String> {
     let doc = PlanDoc {
         report: PlanReport::new(a.part(), p, u.as_ref()),
         uncertainty: u,
+        cof_region: stated_cof(a),
     };
     file_text(a.part(), &doc)
 }
@@ -100,6 +118,7 @@ pub fn query_json(
         report,
         avoided_edges: avoided_refs(a.part(), a.avoided()),
         uncertainty: stated(a),
+        cof_region: stated_cof(a),
     };
     serde_json::to_string(&doc)
 }
@@ -122,7 +141,7 @@ pub fn diagram_svg(
             n,
             diagram,
             chosen.map(|m| ([m.delta, m.phi], [u.delta, u.phi_total()])),
-            &svg_caption(u),
+            &svg_caption(u, &a.spec().cof),
             &options,
         ),
     }
@@ -130,18 +149,23 @@ pub fn diagram_svg(
 
 /// The caption of a guaranteed diagram, as the CLI writes it (a copy of its
 /// `text::svg_caption`; the tests compare the SVGs with the CLI's).
-fn svg_caption(u: &Uncertainty) -> String {
+fn svg_caption(u: &Uncertainty, cof: &CofRegion) -> String {
     let mu = if u.mu_min == u.mu_max {
         format!("μ = {}", u.mu_min)
     } else {
         format!("μ anywhere in [{}, {}]", u.mu_min, u.mu_max)
     };
     format!(
-        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ. Faint: without uncertainty, at μ = {}.",
+        "Assumed: {mu}; ±{}° in δ; ±{}° gripper and ±{}° part orientation, so ±{}° in φ{}. Faint: without uncertainty, at μ = {}.",
         u.delta,
         u.phi,
         u.ori,
         u.phi_total(),
+        if cof.is_point() {
+            String::new()
+        } else {
+            format!("; {cof}")
+        },
         0.5 * (u.mu_min + u.mu_max)
     )
 }

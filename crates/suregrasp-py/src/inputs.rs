@@ -7,6 +7,7 @@
 //! compare every message with the CLI's.
 
 use pyo3::prelude::*;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::part::{Part, PartError};
 use suregrasp_core::uncertainty::Uncertainty;
 
@@ -159,6 +160,41 @@ pub fn check_edges(part: &Part, edges: &[u64]) -> PyResult<Vec<usize>> {
             )),
         })
         .collect()
+}
+
+/// A COF disk's radius, checked as a part file's `cof.radius` (before any part is known).
+pub fn check_cof_radius(radius: f64) -> PyResult<()> {
+    if radius.is_finite() && radius >= 0.0 {
+        Ok(())
+    } else {
+        Err(input_error(
+            "cof.radius",
+            format!("the radius must be a finite number >= 0, not {radius}"),
+        ))
+    }
+}
+
+/// Where the COF may be, from a spec's `cof` (a disk: `radius` and its `center`, default the
+/// part's COF as in a part file; a polygon: `polygon`; neither: the part's point), checked
+/// against `part` with the part file's fields and messages ([`CofRegion::validate`]).
+pub fn cof_region(
+    part: &Part,
+    radius: Option<f64>,
+    center: Option<[f64; 2]>,
+    polygon: Option<Vec<[f64; 2]>>,
+) -> PyResult<CofRegion> {
+    let region = match (polygon, radius) {
+        (Some(vertices), _) => CofRegion::Polygon { vertices },
+        (None, Some(radius)) => CofRegion::Disk {
+            center: center.unwrap_or(part.cof()),
+            radius,
+        },
+        (None, None) => CofRegion::Point,
+    };
+    region
+        .validate(part)
+        .map_err(|e| input_error(e.field, e.message))?;
+    Ok(region)
 }
 
 /// An angle (degrees), finite (the CLI's `check_angle`).

@@ -124,8 +124,11 @@ impl NativePart {
     }
 
     /// Analyse the part: `mu` the friction interval (`None`: the part's own), the +- bounds in
-    /// degrees, untouchable edges 1-based (each already an integer >= 1).
-    #[pyo3(signature = (mu, phi, ori, delta, avoid_edges))]
+    /// degrees, untouchable edges 1-based (each already an integer >= 1), the COF region (a
+    /// disk: `cof_radius` about `cof_center`, default the part's COF; a polygon:
+    /// `cof_polygon`; none: the part's COF).
+    #[pyo3(signature = (mu, phi, ori, delta, avoid_edges, cof_radius=None, cof_center=None, cof_polygon=None))]
+    #[allow(clippy::too_many_arguments)]
     fn analyse(
         &self,
         py: Python<'_>,
@@ -134,6 +137,9 @@ impl NativePart {
         ori: f64,
         delta: f64,
         avoid_edges: Vec<u64>,
+        cof_radius: Option<f64>,
+        cof_center: Option<[f64; 2]>,
+        cof_polygon: Option<Vec<[f64; 2]>>,
     ) -> PyResult<NativeAnalysis> {
         inputs::check_bounds(phi, ori, delta)?;
         let [mu_min, mu_max] = match mu {
@@ -141,6 +147,7 @@ impl NativePart {
             None => self.mu,
         };
         let avoid = inputs::check_edges(&self.part, &avoid_edges)?;
+        let cof = inputs::cof_region(&self.part, cof_radius, cof_center, cof_polygon)?;
         let spec = Spec {
             uncertainty: Uncertainty {
                 mu_min,
@@ -150,6 +157,7 @@ impl NativePart {
                 delta,
             },
             avoid,
+            cof,
         };
         let part = Arc::clone(&self.part);
         let analysis = detached(py, move || Analysis::new(&part, &spec))?
@@ -173,6 +181,12 @@ fn check_mu(mu: f64, max: Option<f64>) -> PyResult<(f64, f64)> {
 #[pyfunction]
 fn check_bounds(phi: f64, ori: f64, delta: f64) -> PyResult<()> {
     inputs::check_bounds(phi, ori, delta)
+}
+
+/// Check a COF disk's radius (`Spec(cof=...)`).
+#[pyfunction]
+fn check_cof_radius(radius: f64) -> PyResult<()> {
+    inputs::check_cof_radius(radius)
 }
 
 /// A part analysed under a spec.
@@ -247,7 +261,17 @@ impl NativeAnalysis {
         self.analysis.avoided().iter().map(|k| k + 1).collect()
     }
 
-    /// `True` unless one friction coefficient and no bounds.
+    /// The COF region analysed for (the documents' `cof_region`), JSON; `None` for the
+    /// part's own COF (or a disk of radius 0, which is that point).
+    fn cof_region_json(&self) -> PyResult<Option<String>> {
+        let c = &self.analysis.spec().cof;
+        if c.is_point() {
+            return Ok(None);
+        }
+        serde_json::to_string(c).map(Some).map_err(json_error)
+    }
+
+    /// `True` unless one friction coefficient and no bounds and the COF known.
     #[getter]
     fn uncertain(&self) -> bool {
         self.analysis.uncertain()
@@ -397,6 +421,7 @@ fn _suregrasp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativePlan>()?;
     m.add_function(wrap_pyfunction!(check_mu, m)?)?;
     m.add_function(wrap_pyfunction!(check_bounds, m)?)?;
+    m.add_function(wrap_pyfunction!(check_cof_radius, m)?)?;
     m.add("HAS_SIM", HAS_SIM)?;
     m.add("VERSION", env!("CARGO_PKG_VERSION"))?;
     m.add("KINDS", DiagramKind::ALL.map(|k| k.name()).to_vec())?;

@@ -10,12 +10,14 @@ use pyo3::prelude::*;
 use serde::Serialize;
 use std::time::{Duration, Instant};
 use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::{Location, Move};
 use suregrasp_core::motion::Motion;
 use suregrasp_core::part::Part;
 use suregrasp_core::report::{FeatureRef, PartReport, QueryReport, SCHEMA};
 use suregrasp_sim::validate::{
-    agrees, diagrams, outcome_name, run_trials, sample_moves, DiagramValidation,
+    agrees, diagrams, diagrams_under, draw_cofs, outcome_name, run_trials, sample_moves,
+    DiagramValidation,
 };
 use suregrasp_sim::{End, Friction, Settings, SimError, Touch, Trajectory};
 
@@ -230,6 +232,8 @@ struct ValidationJson<'a> {
     table_mu: Option<f64>,
     settings: &'a Settings,
     diagrams: &'a [DiagramValidation],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cof_region: Option<&'a CofRegion>,
     not_validated: Vec<&'static str>,
     timing: Timing,
 }
@@ -240,9 +244,12 @@ fn diagram_seed(seed: u64, k: usize) -> u64 {
 }
 
 /// Sampled moves of every diagram against the physics engine: the CLI's `validate --json`
-/// document (JSON).
+/// document (JSON). With a COF region (as `NativePart::analyse` takes it) the diagrams are
+/// those guaranteed for every COF in it and each move is simulated with a COF drawn in it
+/// (the CLI's `validate --cof-radius`).
 #[pyfunction]
-#[pyo3(signature = (part, samples=100, seed=1, mu=None, table_mu=None, jobs=None))]
+#[pyo3(signature = (part, samples=100, seed=1, mu=None, table_mu=None, jobs=None, cof_radius=None, cof_center=None, cof_polygon=None))]
+#[allow(clippy::too_many_arguments)]
 fn validate(
     py: Python<'_>,
     part: &NativePart,
@@ -251,8 +258,12 @@ fn validate(
     mu: Option<f64>,
     table_mu: Option<f64>,
     jobs: Option<usize>,
+    cof_radius: Option<f64>,
+    cof_center: Option<[f64; 2]>,
+    cof_polygon: Option<Vec<[f64; 2]>>,
 ) -> PyResult<String> {
     let part = part_at(part, mu)?;
+    let region = crate::inputs::cof_region(&part, cof_radius, cof_center, cof_polygon)?;
     let table_mu = check_coefficient("table_mu", table_mu)?;
     if samples == 0 {
         return Err(input_error("samples", "must be at least 1"));
@@ -267,11 +278,19 @@ fn validate(
     });
     detached(py, || -> PyResult<String> {
         let settings = Settings::default();
-        let all = diagrams(&part);
+        let all = if region.is_point() {
+            diagrams(&part)
+        } else {
+            diagrams_under(&part, &region)
+        };
         let drawn: Vec<_> = all
             .iter()
             .enumerate()
-            .map(|(k, d)| sample_moves(d, samples, diagram_seed(seed, k), table_mu))
+            .map(|(k, d)| {
+                let mut s = sample_moves(d, samples, diagram_seed(seed, k), table_mu);
+                draw_cofs(&mut s, &part, &region, diagram_seed(seed, k));
+                s
+            })
             .collect();
         let t_all = Instant::now();
         let mut validation = Vec::new();
@@ -304,6 +323,7 @@ fn validate(
             table_mu,
             settings: &settings,
             diagrams: &validation,
+            cof_region: (!region.is_point()).then_some(&region),
             not_validated: Vec::new(),
             timing,
         };

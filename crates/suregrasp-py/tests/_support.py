@@ -9,6 +9,7 @@ compare with the CLI fail, not skip, when it cannot be had and ``$SUREGRASP_BIN`
 from __future__ import annotations
 
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -31,13 +32,50 @@ FIGURE3 = dict(mu=(0.15, 0.35), phi=5.0, ori=50.0, delta=5.0)
 FIGURE3_FLAGS = ["--mu-min", "0.15", "--mu-max", "0.35", "--u-phi", "5", "--u-ori", "50", "--u-delta", "5"]
 
 
+def polygon_centroid(v: List[List[float]]) -> Tuple[float, float]:
+    """The area centroid of a COF polygon: the nominal COF a part file's ``{"polygon": ...}``
+    gives the part (the CLI's ``partfile::polygon_centroid``, the same float operations)."""
+    m = len(v)
+    cx = cy = a2 = 0.0
+    for i in range(m):
+        p, q = v[i], v[(i + 1) % m]
+        w = p[0] * q[1] - q[0] * p[1]
+        cx += (p[0] + q[0]) * w
+        cy += (p[1] + q[1]) * w
+        a2 += w
+    if abs(a2) > 0 and math.isfinite(cx / a2) and math.isfinite(cy / a2):
+        return (cx / (3.0 * a2), cy / (3.0 * a2))
+    return (sum(p[0] for p in v) / m, sum(p[1] for p in v) / m)
+
+
+def split_cof(cof: Any) -> Tuple[Any, Any]:
+    """A part file's ``cof`` as the Python API takes it: the part's COF (a region's nominal
+    point: a disk's centre, a polygon's centroid) and the spec's region (the dict as is)."""
+    if not isinstance(cof, dict):
+        return cof, None
+    poly = cof.get("polygon")
+    if isinstance(poly, list) and len(poly) >= 3:
+        try:
+            return polygon_centroid(poly), cof
+        except (TypeError, IndexError, KeyError):
+            return None, cof  # the spec names the bad point (the CLI: before the part)
+    c = cof.get("center")
+    ok = isinstance(c, list) and len(c) == 2 and all(type(x) in (int, float) for x in c)
+    return (c if ok else None), cof  # a bad centre: the spec names it (the CLI: before the part)
+
+
 def load(path: Path) -> Tuple[suregrasp.Part, suregrasp.Spec]:
     """A part file read with Python's json and given to the Python API field by field."""
     d = json.loads(Path(path).read_text())
-    part = suregrasp.Part(d["vertices"], d.get("cof"), mu=d["mu"], name=d.get("name", Path(path).stem))
+    cof, region = split_cof(d.get("cof"))
+    part = suregrasp.Part(d["vertices"], cof, mu=d["mu"], name=d.get("name", Path(path).stem))
     u = d.get("uncertainty") or {}
     spec = suregrasp.Spec(
-        phi=u.get("phi"), ori=u.get("ori"), delta=u.get("delta"), avoid_edges=d.get("avoid_edges") or ()
+        phi=u.get("phi"),
+        ori=u.get("ori"),
+        delta=u.get("delta"),
+        avoid_edges=d.get("avoid_edges") or (),
+        cof=region,
     )
     return part, spec
 
@@ -101,4 +139,7 @@ def flags(spec: Dict[str, Any]) -> List[str]:
             out += [flag, str(spec[k])]
     for e in spec.get("avoid_edges", ()):
         out += ["--avoid-edge", str(e)]
+    cof = spec.get("cof")
+    if cof is not None:  # a radius about the part's COF
+        out += ["--cof-radius", str(cof)]
     return out

@@ -5,6 +5,7 @@ answers are the same lines."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import random
@@ -13,7 +14,7 @@ from pathlib import Path
 import pytest
 
 import suregrasp
-from _support import FIGURE3, PART_FILES, flags, load, write_part
+from _support import FIGURE3, FIGURE3_FLAGS, PART_FILES, flags, load, write_part
 
 # (label, Spec keyword arguments) for every part: the nominal request and harder ones.
 REQUESTS = [
@@ -21,6 +22,8 @@ REQUESTS = [
     ("figure3", FIGURE3),
     ("avoid-e2", {"avoid_edges": (2,)}),
     ("interval-avoid", {"mu": (0.2, 0.3), "ori": 10.0, "avoid_edges": (1, 1)}),
+    # The COF anywhere within 0.2 of the file's (--cof-radius 0.2).
+    ("cof-radius", {"cof": 0.2, "ori": 10.0}),
 ]
 
 
@@ -141,3 +144,60 @@ def test_part_report_and_warnings_equal_the_clis(run_cli, tmp_path):
     assert [str(w.message) for w in caught] == cli_warnings
     assert list(part.warnings) == cli_warnings
     assert part.to_dict() == json.loads((tmp_path / "d.json").read_text())["part"]
+
+
+TRI = [[0, 0], [10, 0], [3, 2.5]]
+# The region forms of a part file's "cof": a disk about a given centre, a disk about the
+# default COF (the area centroid), a convex polygon (its centroid the nominal COF).
+COF_FILES = [
+    ("disk", {"center": [2.7, 1.0], "radius": 0.3}),
+    ("disk-default-centre", {"radius": 0.25}),
+    ("polygon", {"polygon": [[2.3, 0.7], [2.9, 0.7], [2.9, 1.3], [2.3, 1.3]]}),
+    ("zero-disk", {"center": [2.7, 1.0], "radius": 0}),
+]
+
+
+@pytest.mark.parametrize("label,cof", COF_FILES, ids=[c[0] for c in COF_FILES])
+def test_cof_regions_plan_diagram_and_query_as_the_cli(run_cli, tmp_path, label, cof):
+    path = write_part(tmp_path, "tri", {"name": "tri", "vertices": TRI, "mu": 0.25, "cof": cof})
+    part, spec = load(path)
+    assert spec.cof == suregrasp.CofRegion.from_dict(cof)
+    rng = random.Random(label)
+    for cli_flags, extra in (([], {}), (FIGURE3_FLAGS, FIGURE3)):
+        out = tmp_path / f"out{len(cli_flags)}"
+        run_cli.run("plan", path, "--out", out, "--json", out / "plan.json", *cli_flags)
+        a = part.analyse(dataclasses.replace(spec, **extra))
+        plan = a.plan()
+        cli_plan = (out / "plan.json").read_text()
+        assert plan.to_json() == cli_plan
+        # A disk of radius 0 is the point itself: the documents state no region.
+        assert a.cof_region == json.loads(cli_plan).get("cof_region")
+        assert (a.cof_region is None) == (label == "zero-disk")
+        for d in plan.diagrams():
+            assert d.to_json() == (out / f"tri-{d.kind}.json").read_text(), d.kind
+            assert d.to_svg() == (out / f"tri-{d.kind}.svg").read_text(), d.kind
+        for motion in suregrasp.MOTIONS:
+            for phi, delta in _moves(rng, 2):
+                _, line, _ = run_cli.run(
+                    "query", path, "--motion", motion, "--phi", phi, "--delta", delta, *cli_flags
+                )
+                assert a.query(phi, delta, motion).to_dict() == json.loads(line), (motion, phi, delta)
+
+
+def test_a_cof_region_only_removes_moves(run_cli, tmp_path):
+    """Guaranteed for every COF in a disk means guaranteed for its centre: each region of the
+    disk's diagram lies in a region of the point's with the same label, and a larger disk keeps
+    no more area (checked on sampled moves; the exact rule is the core's tests')."""
+    tri = suregrasp.Part(TRI, (2.6, 1.0), mu=0.25, name="tri")
+    rng = random.Random(12)
+    moves = [(rng.uniform(0, 360), rng.uniform(0.5, 179.5)) for _ in range(400)]
+    for kind in ("push-stability", "push-grasp", "offset-grasp"):
+        point, small, large = (tri.analyse(cof=r).diagram(kind) for r in (None, 0.2, 0.5))
+        assert sum(r.area_deg2 for r in large.regions) <= sum(r.area_deg2 for r in small.regions)
+        assert sum(r.area_deg2 for r in small.regions) < sum(r.area_deg2 for r in point.regions), kind
+        for phi, delta in moves:
+            for inner, outer in ((small, point), (large, small)):
+                r = inner.locate(phi, delta)
+                if r is not None:
+                    o = outer.locate(phi, delta)
+                    assert o is not None and o.label == r.label, (kind, phi, delta)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import suregrasp
-from _support import PARTS_DIR, write_part
+from _support import PARTS_DIR, split_cof, write_part
 
 TRI = [[0, 0], [10, 0], [3, 2.5]]
 
@@ -65,6 +65,26 @@ PART_FILE_CASES = [
     ("avoid-float", {"vertices": TRI, "mu": 0.2, "avoid_edges": [1.5]}, "avoid_edges[0]"),
     ("avoid-string", {"vertices": TRI, "mu": 0.2, "avoid_edges": ["e2"]}, "avoid_edges[0]"),
     ("avoid-not-list", {"vertices": TRI, "mu": 0.2, "avoid_edges": 2}, "avoid_edges"),
+    # A COF known only to a region (the region form of "cof"): each bad region names its field.
+    ("cof-radius-missing", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1]}}, "cof.radius"),
+    ("cof-radius-null", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1], "radius": None}}, "cof.radius"),
+    ("cof-radius-negative", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1], "radius": -1}}, "cof.radius"),
+    ("cof-radius-type", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1], "radius": "1"}}, "cof.radius"),
+    ("cof-disk-reaches-edge", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1], "radius": 5}}, "cof.radius"),
+    ("cof-disk-default-centre", {"vertices": TRI, "mu": 0.25, "cof": {"radius": 0.9}}, "cof.radius"),
+    ("cof-disk-centre-outside", {"vertices": TRI, "mu": 0.25, "cof": {"center": [20, 1], "radius": 0.1}}, "cof"),
+    ("cof-centre-shape", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3], "radius": 0.1}}, "cof.center"),
+    ("cof-centre-type", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, True], "radius": 0.1}}, "cof.center[1]"),
+    ("cof-both", {"vertices": TRI, "mu": 0.25, "cof": {"radius": 0.1, "polygon": [[0, 0]]}}, "cof"),
+    ("cof-centre-and-polygon", {"vertices": TRI, "mu": 0.25, "cof": {"center": [3, 1], "polygon": [[0, 0]]}}, "cof"),
+    ("cof-polygon-short", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": [[2, 0.5], [3, 0.5]]}}, "cof.polygon"),
+    ("cof-polygon-type", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": 4}}, "cof.polygon"),
+    ("cof-polygon-point", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": [[2, 0.5], [3, "a"], [3, 1]]}}, "cof.polygon[1][1]"),
+    ("cof-polygon-leaves", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": [[1, 0.5], [9, 0.5], [3, 2.4]]}}, "cof.polygon"),
+    ("cof-polygon-concave", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": [[2, 0.5], [4, 0.5], [3, 0.8], [3, 1.5]]}}, "cof.polygon"),
+    ("cof-polygon-flat", {"vertices": TRI, "mu": 0.25, "cof": {"polygon": [[2, 0.5], [3, 0.5], [4, 0.5]]}}, "cof.polygon"),
+    ("cof-unknown-key", {"vertices": TRI, "mu": 0.25, "cof": {"centre": [3, 1], "radius": 0.1}}, "cof.centre"),
+    ("cof-empty", {"vertices": TRI, "mu": 0.25, "cof": {}}, "cof"),
     (
         "avoid-hull",
         {"vertices": [[0, 0], [2, 0], [2, 2], [0, 2], [1, 1]], "mu": 0.2, "avoid_edges": [5]},
@@ -89,9 +109,12 @@ def in_python_words(cli_message: str) -> str:
 def _python(doc):
     """The same request through the Python API: the error it raises."""
     u = doc.get("uncertainty") or {}
+    cof, region = split_cof(doc.get("cof"))
     with pytest.raises(suregrasp.InputError) as info:
-        part = suregrasp.Part(doc["vertices"], doc.get("cof"), mu=doc["mu"], name=doc.get("name", "part"))
-        part.analyse(phi=u.get("phi"), ori=u.get("ori"), delta=u.get("delta"), avoid_edges=doc.get("avoid_edges"))
+        part = suregrasp.Part(doc["vertices"], cof, mu=doc["mu"], name=doc.get("name", "part"))
+        part.analyse(
+            phi=u.get("phi"), ori=u.get("ori"), delta=u.get("delta"), avoid_edges=doc.get("avoid_edges"), cof=region
+        )
     return info.value
 
 
@@ -119,6 +142,29 @@ def test_the_flags_override_like_spec_arguments(run_cli, tmp_path):
     with pytest.raises(suregrasp.InputError) as info:
         suregrasp.Spec(ori=-3)
     assert (info.value.field, cli) == ("uncertainty.ori", f"--u-ori: {info.value.problem}")
+
+
+def test_a_cof_radius_is_refused_as_the_cli_refuses_the_flag(run_cli):
+    """``Spec(cof=r)`` is ``--cof-radius r``: a disk that reaches an edge has the CLI's words
+    (after its ``--cof-radius R: FILE:``), naming ``cof.radius`` as the part file would; so
+    does a region given as a CofRegion or its dict, or to ``validate``."""
+    path = PARTS_DIR / "triangle.json"
+    cli = run_cli.error("plan", path, "--cof-radius", "1.5")
+    tri = suregrasp.Part(TRI, (2.6, 1.0), mu=0.25, name="triangle")
+    for cof in (1.5, suregrasp.CofRegion.disk(1.5), {"radius": 1.5}, {"center": [2.6, 1.0], "radius": 1.5}):
+        with pytest.raises(suregrasp.InputError) as info:
+            tri.analyse(cof=cof)
+        assert info.value.field == "cof.radius"
+        assert cli == f"--cof-radius 1.5: {path}: {info.value.problem}"
+    if suregrasp.HAS_SIM:
+        assert run_cli.error("validate", path, "--cof-radius", "1.5") == cli
+        with pytest.raises(suregrasp.InputError) as info:
+            suregrasp.validate(tri, samples=1, cof=1.5)
+        assert cli == f"--cof-radius 1.5: {path}: {info.value.problem}"
+    # A negative radius: the part file's message (the flag's words differ: a distance).
+    with pytest.raises(suregrasp.InputError, match=r'field "cof.radius": the radius must be a finite number >= 0, not -0.5$'):
+        suregrasp.Spec(cof=-0.5)
+    assert "expected a finite distance >= 0" in run_cli.error("plan", path, "--cof-radius", "-0.5")
 
 
 @pytest.mark.parametrize(
@@ -190,6 +236,13 @@ PYTHON_CASES = [
     ("spec-delta-nan", lambda: suregrasp.Spec(delta=math.nan), "uncertainty.delta", "an uncertainty bound must be a finite number of degrees >= 0, got NaN"),
     ("avoid-huge", lambda: suregrasp.Spec(avoid_edges=[2**64]), "avoid_edges[0]", "found the number 18446744073709551616"),
     ("spec-avoid-bool", lambda: suregrasp.Spec(avoid_edges=[True]), "avoid_edges[0]", "found the boolean True"),
+    ("spec-cof-type", lambda: suregrasp.Spec(cof="0.3"), "cof", 'expected a COF region (suregrasp.CofRegion.disk(radius, center) or .polygon(vertices)'),
+    ("spec-cof-nan", lambda: suregrasp.Spec(cof=math.nan), "cof.radius", "the radius must be a finite number >= 0, not NaN"),
+    ("cof-centre-nan", lambda: suregrasp.CofRegion.disk(0.1, (math.nan, 1)), "cof.center[0]", "the number is not finite"),
+    ("cof-polygon-array", lambda: suregrasp.CofRegion.polygon(np.zeros((3, 3))), "cof.polygon", "expected a numpy array of shape (n, 2)"),
+    ("cof-polygon-inf", lambda: suregrasp.CofRegion.polygon(np.array([[2, 0.5], [3, np.inf], [3, 1]])), "cof.polygon[1][1]", "the number is not finite"),
+    ("cof-kind", lambda: suregrasp.CofRegion("circle", radius=1), "cof.kind", 'expected "disk" or "polygon", found the string "circle"'),
+    ("part-cof-region", lambda: suregrasp.Part(TRI, {"radius": 0.2}, mu=0.2), "cof", "a COF known only to a region goes in the request: Spec(cof=...)"),
     ("spec-avoid-str", lambda: suregrasp.Spec(avoid_edges="12"), "avoid_edges", "found the string \"12\""),
     ("kind", lambda: _tri().analyse().diagram("squeeze"), "kind", 'unknown diagram kind "squeeze"; the kinds are push-stability, seek-avoidance, offset-grasp, offset-grasp-plane2, squeeze-grasp, push-grasp'),
     ("kind-type", lambda: _tri().analyse().diagram(3), "kind", "expected a diagram kind name"),

@@ -4,6 +4,7 @@ answer as the CLI's commands of the same names, apart from wall-clock times."""
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 
@@ -58,3 +59,19 @@ def test_validate_reports_as_the_cli(run_cli, tmp_path):
     assert _without(got, "timing") == _without(expected, "timing")
     assert got["timing"]["moves"] == expected["timing"]["moves"]
     assert [d["diagram"] for d in got["diagrams"]] == list(suregrasp.KINDS)
+
+
+def test_validate_under_a_cof_region_reports_as_the_cli(run_cli, tmp_path):
+    """``validate(part, cof=r)`` is ``validate --cof-radius r``: the diagrams guaranteed for the
+    disk, each move simulated with a COF drawn in it (the same draws from the same seed)."""
+    path = PARTS_DIR / "square.json"
+    out = tmp_path / "v.json"
+    run_cli.run("validate", path, "--samples", 2, "--seed", 5, "--jobs", 2, "--cof-radius", 1.5, "--json", out)
+    part, _ = load(path)
+    got = suregrasp.validate(part, samples=2, seed=5, jobs=2, cof=1.5)
+    expected = json.loads(out.read_text())
+    assert _without(got, "timing") == _without(expected, "timing")
+    assert got["cof_region"] == {"kind": "disk", "center": [5.0, 5.0], "radius": 1.5}
+    cofs = [t["cof"] for d in got["diagrams"] for t in d["trials"]]
+    assert cofs and all(math.hypot(x - 5, y - 5) <= 1.5 + 1e-9 for x, y in cofs)
+    assert "cof_region" not in suregrasp.validate(part, samples=1, seed=5, jobs=2, cof=0)

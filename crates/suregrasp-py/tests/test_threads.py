@@ -1,7 +1,7 @@
 """The interpreter is released while the core computes: other Python threads run meanwhile, and a
 thread pool over parts gives exactly the results of a loop (and, on more than one core, sooner:
-the timing is printed and written to ``$SUREGRASP_TIMING_OUT`` if set, not asserted, since the
-machine is shared)."""
+the timing is printed and written to ``$SUREGRASP_TIMING_OUT`` if set; the speed-up is asserted
+only when the machine has a core to spare, since it is shared: a loaded machine cannot show it)."""
 
 from __future__ import annotations
 
@@ -105,3 +105,8 @@ def test_thread_pool_timing_is_reported():
             f.write(json.dumps({"thread_pool": result}) + "\n")
     if cores < 2:
         pytest.skip("one core: no speed-up to expect")
+    # Two threads can run at once only if no other work holds the second core.
+    if not load1 <= cores - 1.5:
+        pytest.skip(f"load average {load1:.2f} on {cores} cores: no idle core to show the speed-up ({result})")
+    # Two threads on two idle cores: well under the loop's time (1.0 would be a serialised pool).
+    assert sequential / pooled > 1.3, result

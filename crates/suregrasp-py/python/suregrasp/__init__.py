@@ -23,7 +23,7 @@ counter-clockwise from the plane, ``0 < delta < 180``. Features are named as in 
 'suregrasp/1'
 
 One request is one part and one :class:`Spec` (friction interval, orientation and direction
-bounds, untouchable edges), as in the core; :func:`analyse` gives its :class:`Analysis`, whose
+bounds, untouchable edges, a :class:`CofRegion` for a COF known only to a region), as in the core; :func:`analyse` gives its :class:`Analysis`, whose
 ``diagram(kind)``, ``plan()`` and ``query(phi, delta, motion)`` release the interpreter while
 they compute. Bad input raises :class:`InputError` naming the field, with the CLI's message.
 """
@@ -38,6 +38,7 @@ from ._api import (
     Analysis,
     Boundary,
     Candidate,
+    CofRegion,
     Diagram,
     Edge,
     Feature,
@@ -70,6 +71,7 @@ __all__ = [
     "PartWarning",
     "Part",
     "Edge",
+    "CofRegion",
     "Spec",
     "Analysis",
     "analyse",

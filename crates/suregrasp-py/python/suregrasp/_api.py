@@ -41,6 +41,7 @@ __all__ = [
     "HAS_SIM",
     "Part",
     "Edge",
+    "CofRegion",
     "Spec",
     "Analysis",
     "analyse",
@@ -274,6 +275,106 @@ def _rebuild_part(vertices: Any, cof: Any, mu: Any, name: str) -> Part:
 
 
 @dataclass(frozen=True)
+class CofRegion:
+    """Where the centre of friction may be when it is known only to a region (the paper's
+    ``U_COF``, which Section VI names and defers; the core's ``CofRegion``): every answer then
+    holds for every COF in it. A disk (:meth:`disk`: ``radius`` about ``center``, default the
+    part's COF) or a convex polygon (:meth:`polygon`, either winding). The part's own COF must
+    lie in the region, and the region strictly inside the part (checked when analysed, with
+    the part file's fields ``cof.center``, ``cof.radius``, ``cof.polygon``).
+
+    >>> CofRegion.disk(0.3)
+    CofRegion(kind='disk', radius=0.3, center=None, vertices=None)
+    >>> CofRegion.polygon([[2.4, 0.8], [2.8, 0.8], [2.8, 1.2], [2.4, 1.2]]).to_dict()
+    {'polygon': [[2.4, 0.8], [2.8, 0.8], [2.8, 1.2], [2.4, 1.2]]}
+    >>> CofRegion.disk(-1)
+    Traceback (most recent call last):
+    ...
+    suregrasp.InputError: field "cof.radius": the radius must be a finite number >= 0, not -1
+    """
+
+    kind: str  # "disk" or "polygon"
+    radius: Optional[float] = None
+    center: Optional[Tuple[float, float]] = None
+    vertices: Optional[Tuple[Tuple[float, float], ...]] = None
+
+    def __post_init__(self) -> None:
+        if self.kind == "disk":
+            if self.vertices is not None:
+                raise InputError("cof", 'a disk has no vertices (for a polygon: CofRegion.polygon)')
+            r = _inputs.number("cof.radius", self.radius)
+            _native.check_cof_radius(r)
+            object.__setattr__(self, "radius", r)
+            if self.center is not None:
+                object.__setattr__(self, "center", _inputs.point("cof.center", self.center))
+        elif self.kind == "polygon":
+            if self.radius is not None or self.center is not None:
+                raise InputError(
+                    "cof",
+                    'give either a disk {"center": [x, y], "radius": r} or a polygon {"polygon": [[x, y], ...]}, not both',
+                )
+            pts = _inputs.vertices(self.vertices, "cof.polygon")
+            if len(pts) < 3:
+                raise InputError(
+                    "cof.polygon", f"a COF polygon needs at least 3 vertices, not {len(pts)}"
+                )
+            object.__setattr__(self, "vertices", tuple((float(x), float(y)) for x, y in pts))
+        else:
+            raise InputError(
+                "cof.kind", f'expected "disk" or "polygon", found {_inputs.describe(self.kind)}'
+            )
+
+    @classmethod
+    def disk(cls, radius: float, center: Optional[Any] = None) -> "CofRegion":
+        """Anywhere within ``radius`` (the part's units) of ``center`` (``None``: the part's
+        COF, as the CLI's ``--cof-radius``)."""
+        return cls("disk", radius=radius, center=center)
+
+    @classmethod
+    def polygon(cls, vertices: Vertices) -> "CofRegion":
+        """Anywhere in the convex polygon ``vertices`` (``[[x, y], ...]``, an ``(n, 2)`` numpy
+        array or a shapely ``Polygon``)."""
+        return cls("polygon", vertices=vertices)
+
+    @classmethod
+    def from_dict(cls, d: Dict[str, Any]) -> "CofRegion":
+        """The region form of a part file's ``cof``: ``{"center": [x, y], "radius": r}``
+        (``center`` optional) or ``{"polygon": [[x, y], ...]}``."""
+        kind, a, b = _inputs.cof_region_form(d)
+        return cls.disk(a, b) if kind == "disk" else cls.polygon(a)
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The region as a part file's ``cof`` writes it."""
+        if self.kind == "polygon":
+            return {"polygon": [list(p) for p in self.vertices or ()]}
+        d: Dict[str, Any] = {} if self.center is None else {"center": list(self.center)}
+        d["radius"] = self.radius
+        return d
+
+    def _native_args(self) -> Tuple[Optional[float], Optional[Tuple[float, float]], Optional[List[Tuple[float, float]]]]:
+        if self.kind == "polygon":
+            return None, None, list(self.vertices or ())
+        return self.radius, self.center, None
+
+
+def _cof_region(v: Any) -> Optional[CofRegion]:
+    """A spec's ``cof``: a :class:`CofRegion`, its part-file form (a dict), a number (a disk
+    of that radius about the part's COF) or ``None`` (the part's COF)."""
+    if v is None or isinstance(v, CofRegion):
+        return v
+    if isinstance(v, dict):
+        return CofRegion.from_dict(v)
+    if _inputs._is_number(v):
+        return CofRegion.disk(v)
+    raise InputError(
+        "cof",
+        "expected a COF region (suregrasp.CofRegion.disk(radius, center) or .polygon(vertices), "
+        '{"center": [x, y], "radius": r}, {"polygon": [[x, y], ...]}, or a radius about the '
+        f"part's COF), found {_inputs.describe(v)}",
+    )
+
+
+@dataclass(frozen=True)
 class Spec:
     """What an analysis must hold for beyond the part (the core's ``Spec``).
 
@@ -281,10 +382,15 @@ class Spec:
     the part's own). ``phi``, ``ori``, ``delta``: the +- bounds in degrees of the gripper's
     orientation, the part's orientation and the motion direction. ``avoid_edges``:
     untouchable edges (e.g. wet glue), the paper's 1-based numbers as the outputs name them; no
-    move may lie a finger flat on one. Checked when made, with the part file's field names:
+    move may lie a finger flat on one. ``cof``: where the centre of friction may be, a
+    :class:`CofRegion` (or its part-file form, a dict, or a number: a disk of that radius about
+    the part's COF, as ``--cof-radius``); ``None``: the part's COF. Checked when made, with the
+    part file's field names:
 
     >>> Spec(mu=(0.15, 0.35), phi=5, ori=50, delta=5)
-    Spec(mu=(0.15, 0.35), phi=5.0, ori=50.0, delta=5.0, avoid_edges=())
+    Spec(mu=(0.15, 0.35), phi=5.0, ori=50.0, delta=5.0, avoid_edges=(), cof=None)
+    >>> Spec(cof={"radius": 0.3}).cof
+    CofRegion(kind='disk', radius=0.3, center=None, vertices=None)
     >>> Spec(phi=100, ori=80)
     Traceback (most recent call last):
     ...
@@ -296,6 +402,7 @@ class Spec:
     ori: float = 0.0
     delta: float = 0.0
     avoid_edges: Tuple[int, ...] = ()
+    cof: Optional[CofRegion] = None
 
     def __post_init__(self) -> None:
         if self.mu is not None:
@@ -307,6 +414,7 @@ class Spec:
         for k, v in bounds.items():
             object.__setattr__(self, k, v)
         object.__setattr__(self, "avoid_edges", _inputs.avoid_edges(self.avoid_edges))
+        object.__setattr__(self, "cof", _cof_region(self.cof))
 
     def _interval(self) -> Optional[Tuple[float, float]]:
         if self.mu is None:
@@ -316,15 +424,19 @@ class Spec:
 
 def analyse(part: Part, spec: Optional[Spec] = None, **kwargs: Any) -> "Analysis":
     """Analyse ``part`` under ``spec``, or under ``Spec(**kwargs)`` (``mu``, ``phi``, ``ori``,
-    ``delta``, ``avoid_edges``); nothing: the nominal analysis at the part's friction.
+    ``delta``, ``avoid_edges``, ``cof``); nothing: the nominal analysis at the part's friction.
 
     Under uncertainty every diagram is the guaranteed one: the moves whose outcome is certain
-    for every friction value in the interval and every error within the bounds.
+    for every friction value in the interval, every error within the bounds and every COF in
+    the region.
 
     >>> tri = Part([[0, 0], [10, 0], [3, 2.5]], cof=(2.6, 1.0), mu=0.25, name="triangle")
     >>> a = analyse(tri, mu=(0.15, 0.35), phi=5, ori=50, delta=5)
     >>> a.uncertain, len(a.diagram("squeeze-grasp").regions)
     (True, 2)
+    >>> disk = analyse(tri, cof=CofRegion.disk(0.3))   # the COF anywhere within 0.3 of (2.6, 1)
+    >>> disk.cof_region, round(disk.plan().recommended.margin_deg, 2)
+    ({'kind': 'disk', 'center': [2.6, 1.0], 'radius': 0.3}, 86.09)
     >>> analyse(tri, avoid_edges=[4])
     Traceback (most recent call last):
     ...
@@ -338,7 +450,10 @@ def analyse(part: Part, spec: Optional[Spec] = None, **kwargs: Any) -> "Analysis
         raise TypeError("give a Spec or keyword arguments, not both")
     elif not isinstance(spec, Spec):
         raise TypeError(f"spec must be a suregrasp.Spec, got {type(spec).__name__}")
-    native = part._native.analyse(spec._interval(), spec.phi, spec.ori, spec.delta, list(spec.avoid_edges))
+    cof = (None, None, None) if spec.cof is None else spec.cof._native_args()
+    native = part._native.analyse(
+        spec._interval(), spec.phi, spec.ori, spec.delta, list(spec.avoid_edges), *cof
+    )
     return Analysis._wrap(native, part, spec)
 
 
@@ -380,6 +495,15 @@ class Analysis:
     def avoided_edges(self) -> Tuple[int, ...]:
         """The untouchable edges, 1-based, ascending, without repeats."""
         return tuple(self._native.avoided_edges)
+
+    @property
+    def cof_region(self) -> Optional[Dict[str, Any]]:
+        """Where the COF may be as analysed, the documents' ``cof_region`` (``{"kind": "disk",
+        "center": [x, y], "radius": r}`` with the centre resolved, or ``{"kind": "polygon",
+        "vertices": [...]}``); ``None`` for the part's own COF (a disk of radius 0 is that
+        point)."""
+        text = self._native.cof_region_json()
+        return None if text is None else json.loads(text)
 
     def diagram(self, kind: str) -> "Diagram":
         """The diagram of ``kind`` (one of :data:`KINDS`), guaranteed under the spec.
@@ -962,11 +1086,14 @@ def validate(
     mu: Optional[float] = None,
     table_mu: Optional[float] = None,
     jobs: Optional[int] = None,
+    cof: Any = None,
 ) -> Dict[str, Any]:
     """Sample ``samples`` moves of every diagram (deep inside, near and on boundaries, outside)
     and simulate each as its diagram promises: the CLI's ``validate --json`` document as a dict
     (the same seed gives the same moves and results; ``timing`` is wall-clock). ``jobs``:
-    simulation threads (default: the number of cores)."""
+    simulation threads (default: the number of cores). ``cof``: a COF region (as
+    :class:`Spec`'s): the diagrams guaranteed for every COF in it, each move simulated with a
+    COF drawn in it (the CLI's ``validate --cof-radius``)."""
     _need_sim()
     if not isinstance(part, Part):
         raise TypeError(f"validate() needs a suregrasp.Part, got {type(part).__name__}")
@@ -974,6 +1101,7 @@ def validate(
         if v is not None and (not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 0):
             raise InputError(name, f"expected a whole number >= 0, found {_inputs.describe(v)}")
     m = _one_mu(part, mu, "validate")
+    region = _cof_region(cof)
     text = _native.validate(
         part._native,
         int(samples),
@@ -981,5 +1109,6 @@ def validate(
         m,
         None if table_mu is None else _inputs.number("table_mu", table_mu),
         None if jobs is None else int(jobs),
+        *((None, None, None) if region is None else region._native_args()),
     )
     return json.loads(text)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import math
 import numbers
-from typing import Any, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -77,26 +77,26 @@ def point(field: str, v: Any) -> Tuple[float, float]:
     raise InputError(field, f"expected a point [x, y] of two numbers, found {describe(v)}")
 
 
-def _check_array(a: np.ndarray) -> np.ndarray:
+def _check_array(a: np.ndarray, field: str = "vertices") -> np.ndarray:
     if a.ndim != 2 or a.shape[1] != 2:
         raise InputError(
-            "vertices",
+            field,
             f"expected a numpy array of shape (n, 2), one [x, y] row per vertex, got shape {a.shape}",
         )
     if a.dtype.kind not in "fiu":
         raise InputError(
-            "vertices",
+            field,
             f"expected a numpy array of real numbers (a float or integer dtype), got dtype {a.dtype}",
         )
     out = np.ascontiguousarray(a, dtype=np.float64)
     bad = np.argwhere(~np.isfinite(out))
     if len(bad):
         i, k = bad[0]
-        raise InputError(f"vertices[{i}][{k}]", "the number is not finite")
+        raise InputError(f"{field}[{i}][{k}]", "the number is not finite")
     return out
 
 
-def vertices(v: Any) -> np.ndarray:
+def vertices(v: Any, field: str = "vertices") -> np.ndarray:
     """The outline as a C-contiguous ``(n, 2)`` float64 array.
 
     Accepts a sequence of ``[x, y]`` points, an ``(n, 2)`` numpy array of a float or integer
@@ -107,7 +107,7 @@ def vertices(v: Any) -> np.ndarray:
     if isinstance(geom, str):
         if geom != "Polygon":
             raise InputError(
-                "vertices",
+                field,
                 f"expected a shapely Polygon, found a shapely {geom} (give one polygon: fingers touch one part)",
             )
         coords = np.asarray(v.exterior.coords, dtype=np.float64)
@@ -115,21 +115,74 @@ def vertices(v: Any) -> np.ndarray:
             coords = coords[:, :2]
         if len(coords) > 1 and np.array_equal(coords[0], coords[-1]):
             coords = coords[:-1]
-        return _check_array(coords.reshape(-1, 2))
+        return _check_array(coords.reshape(-1, 2), field)
     if isinstance(v, np.ndarray):
-        return _check_array(v)
+        return _check_array(v, field)
     if isinstance(v, (str, bytes, dict)) or not isinstance(v, Sequence):
         raise InputError(
-            "vertices",
+            field,
             f"expected a list of [x, y] points, an (n, 2) numpy array or a shapely Polygon, found {describe(v)}",
         )
-    pts = [point(f"vertices[{i}]", p) for i, p in enumerate(v)]
+    pts = [point(f"{field}[{i}]", p) for i, p in enumerate(v)]
     return np.array(pts, dtype=np.float64).reshape(-1, 2)
 
 
 def cof(v: Any) -> Optional[Tuple[float, float]]:
     """The centre of friction, or None for the default (the area centroid)."""
+    if isinstance(v, dict) or type(v).__name__ == "CofRegion":
+        raise InputError(
+            "cof",
+            f"expected a point [x, y] of two numbers, found {describe(v)} (a COF known only to a "
+            "region goes in the request: Spec(cof=...), with the part's COF inside it)",
+        )
     return None if v is None else point("cof", v)
+
+
+#: The fields of the region form of ``cof`` (a part file's).
+COF_FIELDS = ("center", "radius", "polygon")
+
+
+def unknown_key(field: str, key: Any, known: Sequence[str], what: str) -> InputError:
+    """The CLI's error for an unknown key of an object (``check_keys``)."""
+    names = [f'"{k}"' for k in known]
+    listed = f"{', '.join(names[:-1])} and {names[-1]}" if len(names) > 1 else "".join(names)
+    hint = _closest(str(key), known)
+    hint = f' (did you mean "{hint}"?)' if hint else ""
+    return InputError(f"{field}.{key}", f"unknown field{hint}; {what} has the fields {listed}")
+
+
+def cof_region_form(v: Dict[str, Any]) -> Tuple[str, Any, Any]:
+    """A part file's region form of ``cof`` (``{"center": [x, y], "radius": r}``, ``center``
+    optional, or ``{"polygon": [[x, y], ...]}``) as ``("disk", radius, center)`` or
+    ``("polygon", vertices, None)``, with the part file's fields and messages (``None`` values
+    count as absent, as ``null``)."""
+    for key in v:
+        if key not in COF_FIELDS:
+            raise unknown_key("cof", key, COF_FIELDS, 'the region form of "cof"')
+    c, r, poly = (v.get(k) for k in COF_FIELDS)
+    if poly is not None and (r is not None or c is not None):
+        raise InputError(
+            "cof",
+            'give either a disk {"center": [x, y], "radius": r} or a polygon {"polygon": [[x, y], ...]}, not both',
+        )
+    if r is not None:
+        return "disk", r, c
+    if c is not None:
+        raise InputError(
+            "cof.radius",
+            'missing; a COF disk is {"center": [x, y], "radius": r} (for a known COF give the point [x, y] itself)',
+        )
+    if poly is not None:
+        if not isinstance(poly, (Sequence, np.ndarray)) or isinstance(poly, (str, bytes)):
+            if getattr(poly, "geom_type", None) is None:
+                raise InputError(
+                    "cof.polygon", f"expected a list of [x, y] points, found {describe(poly)}"
+                )
+        return "polygon", poly, None
+    raise InputError(
+        "cof",
+        'an empty region; give {"center": [x, y], "radius": r} or {"polygon": [[x, y], ...]}',
+    )
 
 
 def name(v: Any) -> str:

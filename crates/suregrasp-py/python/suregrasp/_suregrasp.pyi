@@ -9,6 +9,7 @@ MOTIONS: List[str]
 
 def check_mu(mu: float, max: Optional[float] = None) -> Tuple[float, float]: ...
 def check_bounds(phi: float, ori: float, delta: float) -> None: ...
+def check_cof_radius(radius: float) -> None: ...
 
 class NativePart:
     @staticmethod
@@ -30,6 +31,9 @@ class NativePart:
         ori: float,
         delta: float,
         avoid_edges: List[int],
+        cof_radius: Optional[float] = None,
+        cof_center: Optional[Tuple[float, float]] = None,
+        cof_polygon: Optional[List[Tuple[float, float]]] = None,
     ) -> "NativeAnalysis": ...
 
 class NativeAnalysis:
@@ -37,6 +41,7 @@ class NativeAnalysis:
     def plan(self) -> "NativePlan": ...
     def query(self, motion: str, phi: float, delta: float) -> str: ...
     def part_json(self) -> str: ...
+    def cof_region_json(self) -> Optional[str]: ...
     @property
     def uncertainty(self) -> Tuple[float, float, float, float, float]: ...
     @property
@@ -76,4 +81,7 @@ def validate(
     mu: Optional[float] = None,
     table_mu: Optional[float] = None,
     jobs: Optional[int] = None,
+    cof_radius: Optional[float] = None,
+    cof_center: Optional[Tuple[float, float]] = None,
+    cof_polygon: Optional[List[Tuple[float, float]]] = None,
 ) -> str: ...
