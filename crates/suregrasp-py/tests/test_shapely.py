@@ -40,3 +40,15 @@ def test_other_geometries_are_rejected():
         suregrasp.Part(Point(0, 0), mu=0.25)
     with pytest.raises(suregrasp.InputError, match="needs at least 3 distinct points, found 0"):
         suregrasp.Part(Polygon(), mu=0.25)
+
+
+def test_a_cof_polygon_may_be_a_shapely_polygon():
+    square = [(2.3, 0.7), (2.9, 0.7), (2.9, 1.3), (2.3, 1.3)]
+    tri = suregrasp.Part(TRI, (2.6, 1.0), mu=0.25, name="triangle")
+    from_shapely = suregrasp.CofRegion.polygon(Polygon(square))
+    assert from_shapely == suregrasp.CofRegion.polygon(square)
+    a = tri.analyse(cof=from_shapely)
+    assert a.cof_region == {"kind": "polygon", "vertices": [list(p) for p in square]}
+    assert a.plan().to_json() == tri.analyse(cof={"polygon": square}).plan().to_json()
+    with pytest.raises(suregrasp.InputError, match='field "cof.polygon": expected a shapely Polygon, found a shapely Point'):
+        suregrasp.CofRegion.polygon(Point(2.6, 1.0))

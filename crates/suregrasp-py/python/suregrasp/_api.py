@@ -402,7 +402,8 @@ class Spec:
     ori: float = 0.0
     delta: float = 0.0
     avoid_edges: Tuple[int, ...] = ()
-    cof: Optional[CofRegion] = None
+    #: A :class:`CofRegion` once made (given also as its part-file dict or a radius).
+    cof: Union[CofRegion, Dict[str, Any], float, None] = None
 
     def __post_init__(self) -> None:
         if self.mu is not None:
@@ -419,7 +420,9 @@ class Spec:
     def _interval(self) -> Optional[Tuple[float, float]]:
         if self.mu is None:
             return None
-        return self.mu if isinstance(self.mu, tuple) else (self.mu, self.mu)
+        if isinstance(self.mu, tuple):
+            return self.mu
+        return (float(self.mu), float(self.mu))  # type: ignore[arg-type]  # checked: a number
 
 
 def analyse(part: Part, spec: Optional[Spec] = None, **kwargs: Any) -> "Analysis":
@@ -450,7 +453,7 @@ def analyse(part: Part, spec: Optional[Spec] = None, **kwargs: Any) -> "Analysis
         raise TypeError("give a Spec or keyword arguments, not both")
     elif not isinstance(spec, Spec):
         raise TypeError(f"spec must be a suregrasp.Spec, got {type(spec).__name__}")
-    cof = (None, None, None) if spec.cof is None else spec.cof._native_args()
+    cof = spec.cof._native_args() if isinstance(spec.cof, CofRegion) else (None, None, None)
     native = part._native.analyse(
         spec._interval(), spec.phi, spec.ori, spec.delta, list(spec.avoid_edges), *cof
     )
@@ -468,6 +471,9 @@ class Analysis:
     """
 
     __slots__ = ("_native", "part", "spec")
+    _native: Any
+    part: Part
+    spec: Spec
 
     def __init__(self) -> None:
         raise TypeError("use suregrasp.analyse(part, ...) or Part.analyse(...)")
@@ -577,7 +583,7 @@ class Feature:
     def to_dict(self) -> Dict[str, Any]:
         """The JSON ``FEATURE``."""
         if self.kind == "edge":
-            return {"edge": self.number, "input": list(self.input)}
+            return {"edge": self.number, "input": list(self.input)}  # type: ignore[arg-type]
         return {"vertex": self.number, "input": self.input}
 
 
@@ -681,6 +687,9 @@ class Diagram:
     >>> d.to_svg().startswith("<svg")
     True
     """
+
+    _native: Any
+    analysis: Analysis
 
     def __init__(self) -> None:
         raise TypeError("use Analysis.diagram(kind) or Plan.diagram(kind)")
@@ -868,6 +877,9 @@ class Plan:
     >>> p.to_dict()["recommended"]["why"].startswith("largest margin")
     True
     """
+
+    _native: Any
+    analysis: Analysis
 
     def __init__(self) -> None:
         raise TypeError("use Analysis.plan() or Part.plan()")
