@@ -55,7 +55,7 @@ struct QueryDoc {
 }
 
 /// The JSON form of untouchable edges (0-based).
-fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
+pub(crate) fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
     avoid
         .iter()
         .map(|&k| FeatureRef::edge_of(part, k))
@@ -63,12 +63,12 @@ fn avoided_refs(part: &Part, avoid: &[usize]) -> Vec<FeatureRef> {
 }
 
 /// The uncertainty a document states: the spec's, when it is more than one coefficient.
-fn stated(a: &Analysis) -> Option<Uncertainty> {
+pub(crate) fn stated(a: &Analysis) -> Option<Uncertainty> {
     a.uncertain().then_some(a.spec().uncertainty)
 }
 
 /// The COF region a document states, when there is one.
-fn stated_cof(a: &Analysis) -> Option<CofRegion> {
+pub(crate) fn stated_cof(a: &Analysis) -> Option<CofRegion> {
     let c = &a.spec().cof;
     (!c.is_point()).then(|| c.clone())
 }

@@ -4,6 +4,7 @@
 //! Exit codes: 0 success; 1 failure while writing output (or some items of a batch failed);
 //! 2 bad input (a part file, a command-line value, or a usage error reported by clap).
 
+mod batch;
 mod commands;
 mod documents;
 mod examples;
@@ -57,6 +58,9 @@ enum Command {
     /// The stable resting poses of a 3-D part (a mesh: STL or OBJ), with their probabilities,
     /// margins, footprints and the outlines the fingers meet.
     Poses(meshes::PosesArgs),
+    /// Plan a catalogue: every part of a folder of part files or of a JSONL file (one part per
+    /// line), in parallel, one JSON line per part in input order into RESULTS.
+    Batch(batch::BatchArgs),
     /// Run `plan` on every built-in example part, into one directory.
     Demo(DemoArgs),
     /// List the built-in example parts, or copy their files out.
@@ -85,9 +89,10 @@ pub(crate) fn motion_values() -> impl clap::builder::TypedValueParser<Value = Mo
 
 /// What an analysis must hold for (the core's `Spec`): the friction, the uncertainty bounds
 /// and the untouchable edges. Each replaces (the edges add to) the part file's.
-#[derive(Args, Debug, Default, Clone)]
+#[derive(Args, Debug, Default, Clone, serde::Serialize)]
 pub struct SpecArgs {
     #[command(flatten)]
+    #[serde(flatten)]
     pub u: UncertaintyArgs,
     /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
@@ -103,7 +108,7 @@ pub struct SpecArgs {
 }
 
 /// The friction coefficient and the uncertainty bounds: each replaces the part file's value.
-#[derive(Args, Debug, Default, Clone)]
+#[derive(Args, Debug, Default, Clone, serde::Serialize)]
 pub struct UncertaintyArgs {
     /// Finger-part friction coefficient, replacing the file's "mu" (a single value: no friction
     /// uncertainty).
@@ -225,6 +230,7 @@ fn main() -> ExitCode {
         Command::Query(a) => commands::query(&a, &mut out),
         Command::Plan(a) => commands::plan(&a, &mut out),
         Command::Poses(a) => meshes::poses(&a, &mut out),
+        Command::Batch(a) => batch::batch(&a),
         Command::Demo(a) => commands::demo(&a, &mut out),
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),

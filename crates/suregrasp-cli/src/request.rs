@@ -110,20 +110,54 @@ pub(crate) fn check_cof_radius(r: Option<f64>) -> Result<Option<f64>> {
     }
 }
 
-/// The validated request of `diagram`, `query` and `plan`: the part file at `path` with the
-/// flags `flags` (warnings to stderr), analysed.
-pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
+/// The flags of a run, checked on their own once (before any part file is read); `batch`
+/// applies them to every part.
+pub(crate) struct CheckedFlags<'a> {
+    flags: &'a SpecArgs,
+    /// The friction interval the flags give, if any.
+    mu: Option<[f64; 2]>,
+    /// The `--avoid-edge` values, 1-based.
+    asked: Vec<usize>,
+}
+
+/// Check the flags' values alone (the first step of every request).
+pub(crate) fn check_flags(flags: &SpecArgs) -> Result<CheckedFlags<'_>> {
     let mu = check_uncertainty_flags(&flags.u)?;
     check_cof_radius(flags.cof_radius)?;
     let asked = parse_edges(&flags.avoid_edge)?;
+    Ok(CheckedFlags { flags, mu, asked })
+}
+
+/// The validated request of `diagram`, `query` and `plan`: the part file at `path` with the
+/// flags `flags` (warnings to stderr), analysed.
+pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
+    let checked = check_flags(flags)?;
     let label = path.display().to_string();
-    let file = read(path, mu)?;
-    let u = merged_uncertainty(&label, &file.u, &flags.u)?;
+    let text = read_text(path)?;
+    let (analysis, warnings) = analysis_of_text(&label, &stem_of(path), &text, &checked)?;
+    for w in &warnings {
+        eprintln!("warning: {label}: {w}");
+    }
+    Ok(analysis)
+}
+
+/// The request of one part file's text `text` (named `label` in messages, `stem` its default
+/// name) under checked flags, and the warnings about its outline (not printed: `batch` puts
+/// them in its result line).
+pub(crate) fn analysis_of_text(
+    label: &str,
+    stem: &str,
+    text: &str,
+    checked: &CheckedFlags<'_>,
+) -> Result<(Analysis, Vec<String>)> {
+    let flags = checked.flags;
+    let file = partfile::parse(label, stem, text, checked.mu).map_err(anyhow::Error::new)?;
+    let u = merged_uncertainty(label, &file.u, &flags.u)?;
     let avoid = avoid_edges(
-        &label,
+        label,
         &file.part,
         file.avoid_edges,
-        &asked,
+        &checked.asked,
         &flags.avoid_edge,
     )?;
     let cof = match flags.cof_radius {
@@ -138,14 +172,18 @@ pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
             disk
         }
     };
-    new_analysis(
+    let analysis = new_analysis(
         &file.part,
         Spec {
             uncertainty: u,
             avoid,
             cof,
         },
-    )
+    )?;
+    Ok((
+        analysis,
+        file.warnings.iter().map(|w| w.to_string()).collect(),
+    ))
 }
 
 /// The request of a built-in example part (`demo`): its file's spec, with `mu` replacing its
@@ -247,13 +285,12 @@ fn avoid_edges(
     Ok(avoid)
 }
 
-/// Read a part file; `mu` replaces the file's friction.
-fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {
+/// Read a part file's text (a UTF-8 byte-order mark is kept: partfile skips it).
+pub(crate) fn read_text(path: &Path) -> Result<String> {
     let label = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        // (A UTF-8 byte-order mark is fine: partfile skips it.)
+    String::from_utf8(bytes).map_err(|e| {
         let what = match e.as_bytes() {
             [0xff, 0xfe, ..] | [0xfe, 0xff, ..] => {
                 "the file is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8"
@@ -262,12 +299,21 @@ fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {
             _ => format!("the file is not UTF-8 text ({})", e.utf8_error()),
         };
         bad(format!("{label}: cannot read the part file: {what}"))
-    })?;
-    let stem = path
-        .file_stem()
+    })
+}
+
+/// The default part name of a file: its name without the extension.
+pub(crate) fn stem_of(path: &Path) -> String {
+    path.file_stem()
         .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "part".into());
-    build(&label, &stem, &text, mu)
+        .unwrap_or_else(|| "part".into())
+}
+
+/// Read a part file; `mu` replaces the file's friction.
+fn read(path: &Path, mu: Option<[f64; 2]>) -> Result<partfile::Parsed> {
+    let label = path.display().to_string();
+    let text = read_text(path)?;
+    build(&label, &stem_of(path), &text, mu)
 }
 
 /// Read, validate and build the part in `path` for a command that uses one friction
