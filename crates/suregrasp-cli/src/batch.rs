@@ -643,9 +643,21 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
     );
     bar.set_position(resumed);
 
+    // The windows' lines go to a writer thread (at most one window queued), so that writing
+    // one window overlaps planning the next.
+    let (tx, rx) = std::sync::mpsc::sync_channel::<(String, u64)>(1);
+    let writer_bar = bar.clone();
+    let writer = std::thread::spawn(move || -> std::io::Result<File> {
+        for (buf, n) in rx {
+            // One write of whole lines per window: a kill tears at most the last line.
+            file.write_all(buf.as_bytes())?;
+            file.flush()?;
+            writer_bar.inc(n);
+        }
+        Ok(file)
+    });
     let window = WINDOW_PER_JOB * jobs;
     let mut items: Vec<Item> = Vec::with_capacity(window);
-    let mut buf = String::new();
     loop {
         items.clear();
         while items.len() < window {
@@ -666,18 +678,22 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
             use rayon::prelude::*;
             pool.install(|| items.par_iter().map(|it| process(&ctx, it)).collect())
         };
-        buf.clear();
+        let mut buf = String::with_capacity(done.iter().map(|(l, _)| l.len() + 1).sum());
         for (line, tally) in &done {
             buf.push_str(line);
             buf.push('\n');
             counts.add(*tally);
         }
-        // One write of whole lines per window: a kill tears at most the last line.
-        file.write_all(buf.as_bytes())
-            .and_then(|()| file.flush())
-            .with_context(|| format!("cannot write {out_shown}"))?;
-        bar.inc(done.len() as u64);
+        if tx.send((buf, done.len() as u64)).is_err() {
+            // The writer failed: its error is reported below.
+            break;
+        }
     }
+    drop(tx);
+    let mut file = writer
+        .join()
+        .map_err(|_| anyhow::anyhow!("the writer thread panicked"))?
+        .with_context(|| format!("cannot write {out_shown}"))?;
     bar.finish_and_clear();
 
     let elapsed = started.elapsed().as_secs_f64();
