@@ -393,6 +393,9 @@ fn open_input(a: &BatchArgs, out_real: &Path, counting: bool) -> Result<(Input, 
             std::fs::canonicalize(&a.input).map_err(|e| bad(format!("INPUT {shown}: {e}")))?;
         let exclude = (out_real.parent() == Some(dir_real.as_path())).then_some(out_real);
         let files = folder_parts(&a.input, exclude)?;
+        if files.is_empty() {
+            eprintln!("warning: INPUT {shown} has no part files (*.json); the batch is empty");
+        }
         let n = files.len() as u64;
         return Ok((Input::Folder(files.into_iter()), Some(n)));
     }
@@ -582,10 +585,12 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
     for _ in 0..kept.as_ref().map_or(0, |k| k.counts.parts()) {
         match input.next_source()? {
             Some((s, _)) => last_source = Some(s),
-            None => return Err(bad(format!(
+            None => {
+                return Err(bad(format!(
                 "--resume: {out_shown} has more parts than INPUT {} (use --force to start over)",
                 a.input.display()
-            ))),
+            )))
+            }
         }
     }
     if let (Some(k), Some(s)) = (&kept, &last_source) {

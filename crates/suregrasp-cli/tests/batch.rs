@@ -179,7 +179,7 @@ fn results_under_uncertainty_and_a_cof_region_are_plans_part_by_part() {
             "--u-delta",
             "5",
         ][..],
-        &["--cof-radius", "0.02", "--u-phi", "2"][..],
+        &["--cof-radius", "0.02", "--u-phi", "2", "--avoid-edge", "e1"][..],
     ] {
         let out = tmp.path().join("results.jsonl");
         let mut args = vec![
