@@ -642,7 +642,7 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
     };
     bar.set_style(
         ProgressStyle::with_template(
-            "[{elapsed_precise}] {wide_bar} {pos}/{len} parts ({per_sec}, eta {eta})",
+            "[{elapsed_precise}] {wide_bar} {pos}/{len} parts (eta {eta})",
         )
         .expect("a valid template"),
     );
@@ -650,14 +650,12 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
 
     // The windows' lines go to a writer thread (at most one window queued), so that writing
     // one window overlaps planning the next.
-    let (tx, rx) = std::sync::mpsc::sync_channel::<(String, u64)>(1);
-    let writer_bar = bar.clone();
+    let (tx, rx) = std::sync::mpsc::sync_channel::<String>(1);
     let writer = std::thread::spawn(move || -> std::io::Result<File> {
-        for (buf, n) in rx {
+        for buf in rx {
             // One write of whole lines per window: a kill tears at most the last line.
             file.write_all(buf.as_bytes())?;
             file.flush()?;
-            writer_bar.inc(n);
         }
         Ok(file)
     });
@@ -681,7 +679,17 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
         }
         let done: Vec<(String, Tally)> = {
             use rayon::prelude::*;
-            pool.install(|| items.par_iter().map(|it| process(&ctx, it)).collect())
+            // (The bar counts parts planned; the window is written just after.)
+            pool.install(|| {
+                items
+                    .par_iter()
+                    .map(|it| {
+                        let done = process(&ctx, it);
+                        bar.inc(1);
+                        done
+                    })
+                    .collect()
+            })
         };
         let mut buf = String::with_capacity(done.iter().map(|(l, _)| l.len() + 1).sum());
         for (line, tally) in &done {
@@ -689,7 +697,7 @@ pub fn batch(a: &BatchArgs) -> Result<ExitCode> {
             buf.push('\n');
             counts.add(*tally);
         }
-        if tx.send((buf, done.len() as u64)).is_err() {
+        if tx.send(buf).is_err() {
             // The writer failed: its error is reported below.
             break;
         }
