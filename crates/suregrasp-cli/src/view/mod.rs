@@ -91,7 +91,7 @@ pub(crate) fn bind_address(host: &str, port: u16) -> Result<SocketAddr> {
 struct PartFile {
     label: String,
     stem: String,
-    bytes: Vec<u8>,
+    text: String,
     warnings: Vec<String>,
 }
 
@@ -198,7 +198,7 @@ impl App {
         let key = format!(
             "{}\n{}\n{}",
             file.label,
-            file.bytes.len(),
+            file.text.len(),
             serde_json::to_string(spec)?
         );
         if let Some(c) = self.last.lock().expect("not poisoned").as_ref() {
@@ -207,8 +207,9 @@ impl App {
             }
         }
         let flags = spec.flags()?;
+        let checked = request::check_flags(&flags)?;
         let (analysis, _) =
-            request::analysis_of_text(&file.label, &file.stem, &file.bytes, &flags)?;
+            request::analysis_of_text(&file.label, &file.stem, &file.text, &checked)?;
         let plan = analysis.plan();
         let c = Arc::new(Computed {
             key,
@@ -231,7 +232,7 @@ fn kind_named(name: &str) -> Result<DiagramKind> {
 
 /// What the page shows about the part file: its name, the file's own spec, the kinds.
 fn part_info(file: &PartFile) -> Result<Value> {
-    let parsed = request::read_bytes(&file.label, &file.stem, &file.bytes, None)?;
+    let parsed = request::parse_text(&file.label, &file.stem, &file.text)?;
     let u = parsed.u;
     let cof_radius = match &parsed.cof_region {
         CofRegion::Point => Some(0.0),
@@ -473,15 +474,17 @@ async fn post_part(State(app): State<Arc<App>>, headers: HeaderMap, body: Bytes)
         .unwrap_or_else(|| "dropped.json".into());
     blocking(move || {
         let stem = request::stem_of(std::path::Path::new(&name));
-        let parsed = request::read_bytes(&name, &stem, &body, None)?;
+        let text = request::text_of_bytes(&name, body.to_vec())?;
+        // The file and its own spec, as the command line would find them.
+        let none = SpecArgs::default();
+        let (_, warnings) =
+            request::analysis_of_text(&name, &stem, &text, &request::check_flags(&none)?)?;
         let file = PartFile {
             label: name,
             stem,
-            bytes: body.to_vec(),
-            warnings: parsed.warnings.iter().map(|w| w.to_string()).collect(),
+            text,
+            warnings,
         };
-        // The file's own spec must be analysable too (as the command line would find).
-        request::analysis_of_text(&file.label, &file.stem, &file.bytes, &SpecArgs::default())?;
         let info = part_info(&file)?;
         *app.part.lock().expect("not poisoned") = file;
         *app.last.lock().expect("not poisoned") = None;
@@ -605,20 +608,23 @@ fn serve(
 pub fn view(a: &ViewArgs, out: &mut Out) -> Result<ExitCode> {
     let addr = bind_address(&a.host, a.port)?;
     let label = a.part.display().to_string();
-    let bytes = std::fs::read(&a.part)
-        .map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
+    let text = request::read_text(&a.part)?;
     // The file must be one the command line accepts, before anything is served.
+    let none = SpecArgs::default();
     let (_, warnings) = request::analysis_of_text(
         &label,
         &request::stem_of(&a.part),
-        &bytes,
-        &SpecArgs::default(),
+        &text,
+        &request::check_flags(&none)?,
     )?;
+    for w in &warnings {
+        eprintln!("warning: {label}: {w}");
+    }
     let app = Arc::new(App {
         part: Mutex::new(PartFile {
             label: label.clone(),
             stem: request::stem_of(&a.part),
-            bytes,
+            text,
             warnings,
         }),
         last: Mutex::new(None),
@@ -660,7 +666,7 @@ mod tests {
             part: Mutex::new(PartFile {
                 label: "x".into(),
                 stem: "x".into(),
-                bytes: Vec::new(),
+                text: String::new(),
                 warnings: Vec::new(),
             }),
             last: Mutex::new(None),
