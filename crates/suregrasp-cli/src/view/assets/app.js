@@ -114,6 +114,9 @@ async function analyze() {
     if (seq !== S.seq) return; // a newer request is on its way
     S.analysis = a;
     clearError();
+    // The last hover's answer was for the old bounds.
+    S.hoverSeq += 1;
+    $("hover-info").textContent = "Point at a diagram.";
     renderTabs();
     renderDiagram();
     renderRanking();
