@@ -101,8 +101,15 @@ pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let phi = check_phi("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
     let analysis = request::analysis(&a.part, &a.spec)?;
-    let report = analysis.query(a.motion, Move { delta, phi });
-    out.line(&query_line(&analysis, report, a.phi)?)?;
+    let mut report = analysis.query(a.motion, Move { delta, phi });
+    if a.text {
+        report.phi = a.phi;
+        for l in crate::text::query_lines(&analysis, &report) {
+            out.line(&l)?;
+        }
+    } else {
+        out.line(&query_line(&analysis, report, a.phi)?)?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 

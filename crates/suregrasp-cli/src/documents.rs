@@ -111,7 +111,11 @@ pub(crate) fn diagram_documents(
 pub(crate) fn plan_document(a: &Analysis, p: &Plan) -> Result<String> {
     let u = stated(a);
     let doc = PlanDoc {
-        report: report::PlanReport::new(a.part(), p, u.as_ref()),
+        report: report::PlanReport::new(a.part(), p, u.as_ref()).with_symmetry(
+            a.part(),
+            &a.symmetry(),
+            p,
+        ),
         uncertainty: u,
         cof_region: stated_cof(a),
     };

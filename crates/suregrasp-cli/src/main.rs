@@ -173,6 +173,10 @@ pub struct QueryArgs {
     /// "not guaranteed".
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
     pub delta: f64,
+    /// Print the answer in words (the outcome, or why not and the nearest guaranteed move of
+    /// each grasp) instead of one line of JSON.
+    #[arg(long)]
+    pub text: bool,
     #[command(flatten)]
     pub spec: SpecArgs,
 }

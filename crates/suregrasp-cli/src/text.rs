@@ -6,7 +6,7 @@ use suregrasp_core::analysis::Analysis;
 use suregrasp_core::cof::CofRegion;
 use suregrasp_core::decision::MARGIN_STEP_DEG;
 use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
-use suregrasp_core::numeric::ANGLE_TOL_DEG;
+use suregrasp_core::numeric::{printed_angle, ANGLE_TOL_DEG};
 use suregrasp_core::part::Part;
 use suregrasp_core::plan::{Candidate, Plan};
 use suregrasp_core::region::Region;
@@ -118,7 +118,7 @@ pub(crate) fn summary(a: &Analysis, diagram: &Diagram) -> Vec<String> {
             .join(" and ");
         let area = r.region.area();
         let name = describe_label(part, r.label);
-        let final_phi = r.final_phi.unwrap_or(f64::NAN);
+        let final_phi = r.final_phi.map_or(f64::NAN, |f| printed_angle(f, 3));
         lines.push(match r.label {
             Label::Edge { .. } | Label::Grasp { .. } => {
                 format!("  {name}: final phi {final_phi:.3}, area {area:.3} deg^2, delta {ranges}")
@@ -169,13 +169,27 @@ pub(crate) fn plan_lines(a: &Analysis, p: &Plan) -> Vec<String> {
             lines.push(candidate_line(part, c, uncertain.then_some(u)));
         }
     }
-    lines.extend(ranking_lines(part, p, uncertain));
+    lines.extend(ranking_lines(part, p, uncertain, &a.symmetry()));
     lines
 }
 
 /// The ranking table across grasp types and the recommendation, with the rule in words.
-fn ranking_lines(part: &Part, p: &Plan, uncertain: bool) -> Vec<String> {
-    let ranked = p.ranked();
+fn ranking_lines(
+    part: &Part,
+    p: &Plan,
+    uncertain: bool,
+    sym: &suregrasp_core::symmetry::Symmetry,
+) -> Vec<String> {
+    let all = p.ranked();
+    // One row per group of grasps that are the same up to the part's symmetry.
+    let groups = sym.groups(p);
+    let ranked: Vec<(&'static str, &Candidate, usize)> = groups
+        .iter()
+        .map(|g| {
+            let (k, c) = all[g.members[0] - 1];
+            (k, c, g.members.len())
+        })
+        .collect();
     let Some(best) = &p.recommended else {
         return vec![if p.avoided.is_empty() {
             "  recommended: none (no grasp type has a guaranteed move)".to_string()
@@ -196,12 +210,12 @@ fn ranking_lines(part: &Part, p: &Plan, uncertain: bool) -> Vec<String> {
     )];
     let labels: Vec<String> = ranked
         .iter()
-        .map(|(_, c)| describe_label(part, c.label))
+        .map(|(_, c, _)| describe_label(part, c.label))
         .collect();
     let lw = labels.iter().map(String::len).max().unwrap_or(0).max(11);
     let kw = ranked
         .iter()
-        .map(|(k, _)| k.len())
+        .map(|(k, _, _)| k.len())
         .max()
         .unwrap_or(0)
         .max(10);
@@ -209,11 +223,22 @@ fn ranking_lines(part: &Part, p: &Plan, uncertain: bool) -> Vec<String> {
         "    {:>4}  {:kw$}  {:lw$}  {:>7}  {:>7}  {:>7}  {:>8}  {:>7}",
         "rank", "grasp type", "final grasp", "phi", "delta", "margin", "firmness", "balance"
     ));
-    for ((kind, c), label) in ranked.iter().zip(&labels) {
+    if sym.order() > 1 {
         lines.push(format!(
-            "    {:>4}  {kind:kw$}  {label:lw$}  {:>7.2}  {:>7.2}  {:>7.2}  {:>8.2}  {:>7.3}",
+            "    (the part turns onto itself {} ways: grasps the same up to that share one row)",
+            sym.order()
+        ));
+    }
+    for ((kind, c, count), label) in ranked.iter().zip(&labels) {
+        let by = if *count > 1 {
+            format!("  x{count} by symmetry")
+        } else {
+            String::new()
+        };
+        lines.push(format!(
+            "    {:>4}  {kind:kw$}  {label:lw$}  {:>7.2}  {:>7.2}  {:>7.2}  {:>8.2}  {:>7.3}{by}",
             c.overall_rank,
-            c.mv.phi,
+            printed_angle(c.mv.phi, 2),
             c.mv.delta,
             c.margin_deg,
             c.quality.firmness_deg,
@@ -224,7 +249,7 @@ fn ranking_lines(part: &Part, p: &Plan, uncertain: bool) -> Vec<String> {
         "  recommended: {} {}: move phi {:.2} delta {:.2}",
         best.kind,
         describe_label(part, best.candidate.label),
-        best.candidate.mv.phi,
+        printed_angle(best.candidate.mv.phi, 2),
         best.candidate.mv.delta
     ));
     lines.push(format!("    why: {}", best.why));
@@ -236,10 +261,10 @@ fn candidate_line(part: &Part, c: &Candidate, u: Option<&Uncertainty>) -> String
     let head = format!(
         "    {}: final phi {:.3}, area {:.1} deg^2; best move delta {:.2} phi {:.2}",
         describe_label(part, c.label),
-        c.final_phi,
+        printed_angle(c.final_phi, 3),
         c.area_deg2,
         c.mv.delta,
-        c.mv.phi,
+        printed_angle(c.mv.phi, 2),
     );
     match u {
         None => format!("{head}, margin {:.2} deg", c.margin_deg),
@@ -251,4 +276,57 @@ fn candidate_line(part: &Part, c: &Candidate, u: Option<&Uncertainty>) -> String
             )
         }
     }
+}
+
+/// A query answer in words: the outcome, or why not and the nearest guaranteed moves.
+pub(crate) fn query_lines(a: &Analysis, q: &suregrasp_core::report::QueryReport) -> Vec<String> {
+    let part = a.part();
+    let head = format!(
+        "{} {}: phi {:.2} delta {:.2}",
+        part.name(),
+        q.motion,
+        printed_angle(q.phi, 2),
+        q.delta
+    );
+    let mut lines = Vec::new();
+    if q.guaranteed {
+        let what = match &q.outcome {
+            None => "the part rolls (never settles)".to_string(),
+            Some(o) => {
+                let f = |r: &suregrasp_core::report::FeatureRef| match r {
+                    suregrasp_core::report::FeatureRef::Edge { edge, input } => {
+                        format!("e{edge} (input {}-{})", input[0], input[1])
+                    }
+                    suregrasp_core::report::FeatureRef::Vertex { vertex, input } => {
+                        format!("V{vertex} (input {input})")
+                    }
+                };
+                let planes = match (&o.plane1, &o.plane2) {
+                    (Some(p1), Some(p2)) => format!("{} on plane #1, {} on plane #2", f(p1), f(p2)),
+                    (Some(p1), None) => format!("{} flat on the plane", f(p1)),
+                    _ => String::new(),
+                };
+                format!("ends with {planes}, final phi {:.3}", printed_angle(o.final_phi, 3))
+            }
+        };
+        lines.push(format!(
+            "{head}: guaranteed; {what}; margin {:.2} deg",
+            q.margin_deg
+        ));
+        return lines;
+    }
+    match &q.why {
+        Some(w) => lines.push(format!("{head}: not guaranteed: {}", w.sentence)),
+        None => lines.push(format!("{head}: not guaranteed")),
+    }
+    for n in &q.nearest_guaranteed {
+        lines.push(format!(
+            "  nearest guaranteed move for {}: phi {:.3} delta {:.3}, {:.3} deg away",
+            n.name,
+            printed_angle(n.phi, 3),
+            n.delta,
+            n.distance_deg
+        ));
+    }
+    lines
 }

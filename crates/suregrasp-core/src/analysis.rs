@@ -202,8 +202,25 @@ impl Analysis {
         crate::plan::plan_of(self)
     }
 
-    /// What the move `mv` of `motion` does under the spec ([`crate::report::query`]).
+    /// What the move `mv` of `motion` does under the spec ([`crate::report::query`]); when
+    /// it is not guaranteed, why ([`crate::explain::explain`]) and the nearest guaranteed move
+    /// of each grasp ([`crate::explain::nearest`]).
     pub fn query(&self, motion: Motion, mv: Move) -> QueryReport {
-        crate::report::query(&self.part, &self.diagram(motion.diagram_kind()), motion, mv)
+        let mut q =
+            crate::report::query(&self.part, &self.diagram(motion.diagram_kind()), motion, mv);
+        if !q.guaranteed {
+            q.why = crate::explain::explain(self, motion, mv)
+                .map(|w| crate::report::WhyReport::new(&self.part, &w));
+            q.nearest_guaranteed = crate::explain::nearest(self, motion, mv)
+                .iter()
+                .map(|n| crate::report::NearestReport::new(&self.part, n))
+                .collect();
+        }
+        q
+    }
+
+    /// The rotations of the part onto itself that keep the spec ([`crate::symmetry`]).
+    pub fn symmetry(&self) -> crate::symmetry::Symmetry {
+        crate::symmetry::Symmetry::of(&self.part, &self.spec)
     }
 }

@@ -20,6 +20,8 @@
 //! | [`outcomes`] | outcome sets under a friction interval: exact push-grasp and offset-grasp regions | Section VI |
 //! | [`cof`] | a centre of friction known only to a region (disk, convex polygon): its support lines per push band | Section VI (the COF it takes as known), Figure 13 |
 //! | [`uncertainty`] | guaranteed regions under friction, orientation and direction error | Section VI, Figures 3, 59-65 |
+//! | [`explain`] | why a move is not guaranteed (possible outcomes, what decides); the nearest guaranteed move of each grasp | Sections III-VI |
+//! | [`symmetry`] | rotations of the part onto itself; grasps the same up to them | — |
 //! | [`decision`] | grasp firmness and balance, ranking | Section VII |
 //! | [`plan`] | every diagram and the best move of each grasp | Section VII |
 //! | [`report`] | the documented JSON shapes | — |
@@ -44,6 +46,7 @@ pub mod cof;
 pub mod contact_pairs;
 pub mod decision;
 pub mod diagram;
+pub mod explain;
 pub mod feature;
 pub mod grasp;
 pub mod motion;
@@ -55,6 +58,7 @@ pub mod push;
 pub mod region;
 pub mod report;
 pub mod squeeze;
+pub mod symmetry;
 pub mod uncertainty;
 
 /// Parts shared by the unit tests.

@@ -47,6 +47,25 @@ pub const LENGTH_TIE_REL_TOL: f64 = 1e-9;
 /// and a query point this close to a region boundary is on the boundary.
 pub const ANGLE_TOL_DEG: f64 = 1e-9;
 
+/// Two outlines are the same up to a rotation when every vertex lands within
+/// `SYMMETRY_REL_TOL * scale` of its image ([`crate::symmetry`]); the shipped regular parts
+/// are given to 15 digits, far inside it.
+pub const SYMMETRY_REL_TOL: f64 = 1e-9;
+
+/// An angle (degrees) as printed with `decimals` decimals, in `[0, 360)`: rounded first, then
+/// wrapped, so 359.9999 prints as 0.00 and never as 360.00.
+///
+/// ```
+/// use suregrasp_core::numeric::printed_angle;
+/// assert_eq!(format!("{:.2}", printed_angle(359.9999, 2)), "0.00");
+/// assert_eq!(format!("{:.2}", printed_angle(-0.001, 2)), "0.00");
+/// assert_eq!(format!("{:.2}", printed_angle(12.345, 2)), "12.35");
+/// ```
+pub fn printed_angle(a: f64, decimals: i32) -> f64 {
+    let f = 10f64.powi(decimals);
+    norm360((a * f).round() / f)
+}
+
 /// Sign of a turn, from the exact orientation predicate.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Orientation {

@@ -259,6 +259,20 @@ impl Region {
         margin_to(&self.outline(), delta, phi)
     }
 
+    /// Max-norm distance (degrees) from `(delta, phi)` to the closed region, on the cylinder
+    /// (phi mod 360): 0 inside or on the outline, else the distance to the outline. Exact up
+    /// to rounding: the distance to each outline segment is found at its kinks
+    /// ([`linf_to_segment`]).
+    pub fn distance(&self, delta: f64, phi: f64) -> f64 {
+        if self.is_empty() {
+            return f64::INFINITY;
+        }
+        if self.trap_at(delta, phi).is_some() {
+            return 0.0;
+        }
+        margin_to(&self.outline(), delta, phi)
+    }
+
     /// The region as simple polygons in `phi in [0, 360]` (cut at the seam), one per
     /// connected piece of that strip: counter-clockwise outer rings, `[delta, phi]` points,
     /// not closed. Holes, if any, are [`Region::holes`].

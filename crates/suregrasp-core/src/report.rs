@@ -265,6 +265,108 @@ pub struct QueryReport {
     pub outcome: Option<OutcomeReport>,
     /// Max-norm distance (degrees) in (delta, phi) to the nearest boundary of the move's region.
     pub margin_deg: f64,
+    /// Why the move is not guaranteed (absent when it is; [`crate::analysis::Analysis::query`]
+    /// fills it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub why: Option<WhyReport>,
+    /// When not guaranteed: per reachable grasp, the nearest guaranteed move (absent when
+    /// guaranteed or when the diagram has none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub nearest_guaranteed: Vec<NearestReport>,
+}
+
+/// One possible outcome of a move that is not guaranteed, in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PossibleReport {
+    /// The outcome (`{"rolls": true}` for rolling, `{"wedged": true, ...}` for a wedge).
+    pub label: LabelReport,
+    /// The paper's name: `e2`, `(e1,V3)`, `rolls`.
+    pub name: String,
+    /// Final phi, degrees; absent when rolling or wedging.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_phi: Option<f64>,
+    /// Under a friction interval: the lowest and highest coefficient it was seen at.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mu: Option<[f64; 2]>,
+    /// For `first_touch`: the plane touching first to reach it (1 or 2).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_plane: Option<u8>,
+}
+
+/// Why a move is not guaranteed, in JSON ([`crate::explain::Why`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WhyReport {
+    /// `invalid_delta`, `wedges`, `delta_range`, `rectangle`, `on_boundary`, `first_touch`,
+    /// `rolls`, `trajectory`, `friction`, `cof` or `no_region`.
+    pub kind: crate::explain::WhyKind,
+    /// For `on_boundary`: `divergent`, `partial`, `seek`, `avoidance`, `convergent` or
+    /// `outline`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub boundary: Option<crate::diagram::BoundaryKind>,
+    /// The outcomes possible there.
+    pub outcomes: Vec<PossibleReport>,
+    /// The list may be incomplete (`rectangle`: the rectangle also meets moves with no
+    /// guaranteed outcome; `trajectory`, `first_touch`: the push passes orientations outside
+    /// every squeeze basin); absent when false.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub uncovered: bool,
+    /// The reason in a sentence.
+    pub sentence: String,
+}
+
+impl WhyReport {
+    /// The JSON form of `w`.
+    pub fn new(part: &Part, w: &crate::explain::Why) -> WhyReport {
+        WhyReport {
+            kind: w.kind,
+            boundary: w.boundary,
+            outcomes: w
+                .outcomes
+                .iter()
+                .map(|p| PossibleReport {
+                    label: LabelReport::new(part, p.label),
+                    name: p.label.to_string(),
+                    final_phi: p.final_phi,
+                    mu: p.mu,
+                    first_plane: p.first,
+                })
+                .collect(),
+            uncovered: w.uncovered,
+            sentence: w.sentence.clone(),
+        }
+    }
+}
+
+/// The nearest guaranteed move of one grasp, in JSON ([`crate::explain::Nearest`]).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NearestReport {
+    /// The grasp (an edge for a push).
+    pub label: LabelReport,
+    /// Its paper name.
+    pub name: String,
+    /// Its final phi, degrees.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_phi: Option<f64>,
+    /// The move's plane orientation, degrees in `[0, 360)`.
+    pub phi: f64,
+    /// The move's direction, degrees.
+    pub delta: f64,
+    /// Exact max-norm distance (degrees) from the asked move to the grasp's region.
+    pub distance_deg: f64,
+}
+
+impl NearestReport {
+    /// The JSON form of `n`.
+    pub fn new(part: &Part, n: &crate::explain::Nearest) -> NearestReport {
+        NearestReport {
+            label: LabelReport::new(part, n.label),
+            name: n.label.to_string(),
+            final_phi: n.final_phi,
+            phi: n.mv.phi,
+            delta: n.mv.delta,
+            distance_deg: n.distance_deg,
+        }
+    }
 }
 
 /// Answer a query for `motion` at `mv` on the diagram that describes it
@@ -280,6 +382,8 @@ pub fn query(part: &Part, diagram: &Diagram, motion: Motion, mv: Move) -> QueryR
         rolls: false,
         outcome: None,
         margin_deg: 0.0,
+        why: None,
+        nearest_guaranteed: Vec::new(),
     };
     if let Location::Inside(i) = diagram.locate(delta, phi) {
         let r = &diagram.regions[i];
@@ -406,6 +510,35 @@ pub struct PlanReport {
     pub ranking: Vec<CandidateReport>,
     /// The first of `ranking` with the reason; `null` when there is no candidate.
     pub recommended: Option<RecommendationReport>,
+    /// The part's rotations onto itself ([`PlanReport::with_symmetry`]); absent when not given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub symmetry: Option<SymmetryReport>,
+    /// The ranking's candidates grouped by symmetry, in ranking order of each group's best
+    /// member (one group per candidate without symmetry); absent when not given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub groups: Option<Vec<GroupReport>>,
+}
+
+/// A part's rotational symmetry in JSON.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SymmetryReport {
+    /// The number of rotations onto itself, the identity included (1: none).
+    pub order: usize,
+    /// The turns, degrees counter-clockwise about the COF, the identity excluded.
+    pub rotations_deg: Vec<f64>,
+}
+
+/// A group of candidates that are the same grasp up to the part's symmetry.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupReport {
+    /// Their grasp type.
+    pub grasp_type: &'static str,
+    /// How many.
+    pub count: usize,
+    /// The members' `overall_rank`s, ascending (the first is the group's row).
+    pub members: Vec<usize>,
+    /// The members' final grasps, in the same order.
+    pub labels: Vec<LabelReport>,
 }
 
 /// A grasp type of a plan and its number of candidates.
@@ -450,7 +583,40 @@ impl PlanReport {
                 candidate: CandidateReport::new(part, r.kind, &r.candidate, u),
                 why: r.why.clone(),
             }),
+            symmetry: None,
+            groups: None,
         }
+    }
+
+    /// The same report with the part's symmetry and the ranking grouped by it.
+    pub fn with_symmetry(
+        mut self,
+        part: &Part,
+        sym: &crate::symmetry::Symmetry,
+        p: &crate::plan::Plan,
+    ) -> PlanReport {
+        let ranked = p.ranked();
+        self.symmetry = Some(SymmetryReport {
+            order: sym.order(),
+            rotations_deg: sym.rotations.iter().map(|r| r.angle_deg).collect(),
+        });
+        self.groups = Some(
+            sym.groups(p)
+                .into_iter()
+                .map(|g| GroupReport {
+                    grasp_type: g.grasp_type,
+                    count: g.members.len(),
+                    labels: g
+                        .members
+                        .iter()
+                        .filter_map(|&r| ranked.get(r - 1))
+                        .map(|(_, c)| LabelReport::new(part, c.label))
+                        .collect(),
+                    members: g.members,
+                })
+                .collect(),
+        );
+        self
     }
 }
 
