@@ -211,7 +211,11 @@ fn pose_doc(p: &PosePlan, with_plan: bool) -> PoseDoc {
                 .then_some(&r.analysis.spec().uncertainty);
             let ranked = r.plan.ranked();
             (
-                Some(PlanReport::new(part, &r.plan, u)),
+                Some(PlanReport::new(part, &r.plan, u).with_symmetry(
+                    part,
+                    &r.analysis.symmetry(),
+                    &r.plan,
+                )),
                 Some(r.tipping.clone()),
                 r.recommended
                     .map(|i| CandidateReport::new(part, ranked[i].0, ranked[i].1, u)),
@@ -434,7 +438,7 @@ fn plan_loaded(
                     lines.push(format!(
                         "    recommended: {kind} {}: move phi {:.2} delta {:.2}, margin {:.2} deg; safe from tipping (fingers up to {:.1} mm would be)",
                         describe_label(part, c.label),
-                        c.mv.phi,
+                        suregrasp_core::numeric::printed_angle(c.mv.phi, 2),
                         c.mv.delta,
                         c.margin_deg,
                         t.max_safe_height_m * 1e3

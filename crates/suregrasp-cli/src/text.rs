@@ -306,7 +306,10 @@ pub(crate) fn query_lines(a: &Analysis, q: &suregrasp_core::report::QueryReport)
                     (Some(p1), None) => format!("{} flat on the plane", f(p1)),
                     _ => String::new(),
                 };
-                format!("ends with {planes}, final phi {:.3}", printed_angle(o.final_phi, 3))
+                format!(
+                    "ends with {planes}, final phi {:.3}",
+                    printed_angle(o.final_phi, 3)
+                )
             }
         };
         lines.push(format!(

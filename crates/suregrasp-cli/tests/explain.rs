@@ -20,7 +20,15 @@ fn query(args: &[&str]) -> Value {
 #[test]
 fn a_move_on_the_divergent_boundary_says_why_and_where_to_go() {
     let tri = example("triangle");
-    let q = query(&[&tri, "--motion", "push", "--phi", "263.65980825409014", "--delta", "30"]);
+    let q = query(&[
+        &tri,
+        "--motion",
+        "push",
+        "--phi",
+        "263.65980825409014",
+        "--delta",
+        "30",
+    ]);
     assert_eq!(q["guaranteed"], false);
     let why = &q["why"];
     assert_eq!(why["kind"], "on_boundary", "{q}");
@@ -32,7 +40,10 @@ fn a_move_on_the_divergent_boundary_says_why_and_where_to_go() {
         .map(|o| o["name"].as_str().unwrap())
         .collect();
     assert_eq!(names, ["e1", "e2"]);
-    assert_eq!(why["outcomes"][0]["label"]["input"], serde_json::json!([0, 1]));
+    assert_eq!(
+        why["outcomes"][0]["label"]["input"],
+        serde_json::json!([0, 1])
+    );
     assert!(why["sentence"].as_str().unwrap().contains("divergent"));
     // Every nearest guaranteed move is guaranteed, with the grasp it was given for.
     let nearest = q["nearest_guaranteed"].as_array().unwrap();
@@ -48,20 +59,52 @@ fn a_move_on_the_divergent_boundary_says_why_and_where_to_go() {
     }
     // The text form says the same in words.
     let r = run(&[
-        "query", &tri, "--motion", "push", "--phi", "263.65980825409014", "--delta", "30", "--text",
+        "query",
+        &tri,
+        "--motion",
+        "push",
+        "--phi",
+        "263.65980825409014",
+        "--delta",
+        "30",
+        "--text",
     ]);
     assert_eq!(r.code, 0);
-    assert!(r.stdout.contains("not guaranteed: on the divergent boundary"), "{}", r.stdout);
-    assert!(r.stdout.contains("nearest guaranteed move for e3"), "{}", r.stdout);
+    assert!(
+        r.stdout
+            .contains("not guaranteed: on the divergent boundary"),
+        "{}",
+        r.stdout
+    );
+    assert!(
+        r.stdout.contains("nearest guaranteed move for e3"),
+        "{}",
+        r.stdout
+    );
 }
 
 #[test]
 fn uncertainty_and_friction_reasons() {
     let tri = example("triangle");
-    let q = query(&[&tri, "--motion", "push", "--phi", "230", "--delta", "45", "--u-ori", "60"]);
+    let q = query(&[
+        &tri, "--motion", "push", "--phi", "230", "--delta", "45", "--u-ori", "60",
+    ]);
     assert_eq!(q["why"]["kind"], "rectangle", "{q}");
-    assert!(q["why"]["sentence"].as_str().unwrap().contains("phi +- 60 crosses the boundary"));
-    let q = query(&[&tri, "--motion", "push", "--phi", "230", "--delta", "3", "--u-delta", "5"]);
+    assert!(q["why"]["sentence"]
+        .as_str()
+        .unwrap()
+        .contains("phi +- 60 crosses the boundary"));
+    let q = query(&[
+        &tri,
+        "--motion",
+        "push",
+        "--phi",
+        "230",
+        "--delta",
+        "3",
+        "--u-delta",
+        "5",
+    ]);
     assert_eq!(q["why"]["kind"], "delta_range", "{q}");
     let q = query(&[
         &tri, "--motion", "squeeze", "--phi", "100", "--delta", "90", "--mu-min", "0.15",
@@ -74,18 +117,29 @@ fn uncertainty_and_friction_reasons() {
         let mu = o["mu"].as_array().unwrap();
         assert!(mu[0].as_f64().unwrap() >= 0.15 && mu[1].as_f64().unwrap() <= 0.35);
     }
-    assert!(q["why"]["sentence"].as_str().unwrap().ends_with("depending on friction"));
+    assert!(q["why"]["sentence"]
+        .as_str()
+        .unwrap()
+        .ends_with("depending on friction"));
     let q = query(&[&tri, "--motion", "push", "--phi", "230", "--delta", "200"]);
     assert_eq!(q["why"]["kind"], "invalid_delta");
     // A guaranteed answer is as before: no why, no nearest.
     let q = query(&[&tri, "--motion", "push", "--phi", "230", "--delta", "45"]);
-    assert!(q.get("why").is_none() && q.get("nearest_guaranteed").is_none(), "{q}");
+    assert!(
+        q.get("why").is_none() && q.get("nearest_guaranteed").is_none(),
+        "{q}"
+    );
 }
 
 #[test]
 fn symmetric_parts_group_their_ranking() {
     let dir = tempfile::tempdir().unwrap();
-    for (name, order) in [("octagon", 8), ("square", 4), ("triangle", 1), ("pentagon", 1)] {
+    for (name, order) in [
+        ("octagon", 8),
+        ("square", 4),
+        ("triangle", 1),
+        ("pentagon", 1),
+    ] {
         let json = dir.path().join(format!("{name}-plan.json"));
         let out = dir.path().join(name);
         let r = run(&["plan", &example(name), "--out", s(&out), "--json", s(&json)]);

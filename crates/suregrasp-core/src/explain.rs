@@ -52,11 +52,13 @@
 //! use suregrasp_core::part::Part;
 //! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25).unwrap();
 //! let a = Analysis::new(&tri, &Spec::nominal(&tri)).unwrap();
-//! // A push with the plane flat on e1 at delta 20: e1 is not stable there.
-//! let mv = Move { delta: 20.0, phi: 0.0 };
+//! // A push on the divergent line between the regions of e1 and e2 (Figure 23).
+//! let mv = Move { delta: 30.0, phi: 263.65980825409014 };
+//! assert!(!a.query(Motion::Push, mv).guaranteed);
 //! let why = suregrasp_core::explain::explain(&a, Motion::Push, mv).unwrap();
 //! assert_eq!(why.kind, WhyKind::OnBoundary);
-//! assert!(why.outcomes.len() >= 2);
+//! assert_eq!(why.outcomes.len(), 2); // e1 on one side, e2 on the other
+//! assert!(why.sentence.contains("divergent"));
 //! // The nearest guaranteed move of each edge region, and it is guaranteed.
 //! for n in suregrasp_core::explain::nearest(&a, Motion::Push, mv) {
 //!     assert!(a.query(Motion::Push, n.mv).guaranteed);
@@ -433,7 +435,7 @@ pub fn explain(a: &Analysis, motion: Motion, mv: Move) -> Option<Why> {
         w.sentence = sentence(a, &w, mv);
         w
     };
-    if !(mv.delta > 0.0 && mv.delta < 180.0) || !mv.phi.is_finite() {
+    if !(mv.delta > 0.0 && mv.delta < 180.0 && mv.phi.is_finite()) {
         return Some(mk(WhyKind::InvalidDelta, None, Vec::new(), false));
     }
     let g = a.diagram(motion.diagram_kind());
@@ -459,12 +461,7 @@ pub fn explain(a: &Analysis, motion: Motion, mv: Move) -> Option<Why> {
                 return Some(mk(WhyKind::DeltaRange, None, vec![here], false));
             }
             let (ud, up) = (u.delta, u.phi_total());
-            let rect = Region::band(
-                mv.delta - ud,
-                mv.delta + ud,
-                mv.phi - up,
-                mv.phi + up,
-            );
+            let rect = Region::band(mv.delta - ud, mv.delta + ud, mv.phi - up, mv.phi + up);
             // A zero-width rectangle (no delta bound) is a segment: widen it by a hair so the
             // region intersections see it; the labels met are the same.
             let rect = if ud <= 0.0 || up <= 0.0 {

@@ -141,8 +141,7 @@ impl Symmetry {
             return true;
         }
         self.rotations.iter().any(|r| {
-            self.map_label(r, a.0) == b.0
-                && norm180(a.1 + r.phi_shift_deg - b.1).abs() <= 1e-6
+            self.map_label(r, a.0) == b.0 && norm180(a.1 + r.phi_shift_deg - b.1).abs() <= 1e-6
         })
     }
 
@@ -153,9 +152,9 @@ impl Symmetry {
         let mut groups: Vec<Group> = Vec::new();
         for (kind, c) in plan.ranked() {
             let key = (c.label, c.final_phi);
-            let found = groups.iter_mut().find(|g| {
-                g.grasp_type == kind && self.same_grasp((g.label, g.final_phi), key)
-            });
+            let found = groups
+                .iter_mut()
+                .find(|g| g.grasp_type == kind && self.same_grasp((g.label, g.final_phi), key));
             match found {
                 Some(g) => g.members.push(c.overall_rank),
                 None => groups.push(Group {

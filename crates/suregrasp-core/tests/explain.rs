@@ -23,7 +23,13 @@ use suregrasp_oracle::{simulate_push, PushResult};
 
 /// The oracle's push outcome as a label (`None` on a tie).
 fn pushed(part: &Part, mu: f64, delta: f64, phi: f64) -> Option<Label> {
-    match simulate_push(part.vertices(), part.cof(), mu, phi.rem_euclid(360.0), delta) {
+    match simulate_push(
+        part.vertices(),
+        part.cof(),
+        mu,
+        phi.rem_euclid(360.0),
+        delta,
+    ) {
         PushResult::Settled { edge, .. } => Some(Label::Edge { edge }),
         PushResult::Rolls { .. } => Some(Label::Rolls),
         PushResult::Ambiguous => None,
@@ -299,7 +305,7 @@ fn squeezing_motions_taken_apart_match_every_oracle_execution() {
                                 assert!(
                                     why.outcomes
                                         .iter()
-                                        .any(|p| agrees(p.label, p.final_phi, got.clone())),
+                                        .any(|p| agrees(p.label, p.final_phi, got)),
                                     "{motion:?} {mv:?} plane {first:?}: {got:?} not in {why:?}"
                                 );
                             }
@@ -347,7 +353,7 @@ fn squeeze_under_a_friction_interval_lists_what_the_oracle_does() {
             let i = why
                 .outcomes
                 .iter()
-                .position(|p| agrees(p.label, p.final_phi, got.clone()));
+                .position(|p| agrees(p.label, p.final_phi, got));
             let i = i.unwrap_or_else(|| panic!("{got:?} at mu {mu} not in {why:?}"));
             seen[i] = true;
         }
@@ -377,7 +383,10 @@ fn guaranteed_moves_have_no_reason_and_invalid_ones_say_so() {
     assert_eq!(q.why.unwrap().kind, WhyKind::InvalidDelta);
     // A certain wedge: (V-V) avoidance in the seek/avoidance flow of squeezing at once.
     let d = a.diagram(DiagramKind::SqueezeGrasp);
-    assert!(d.regions.iter().all(|r| !matches!(r.label, Label::Wedged { .. })));
+    assert!(d
+        .regions
+        .iter()
+        .all(|r| !matches!(r.label, Label::Wedged { .. })));
 }
 
 /// Is `(delta, phi)` in the closed region, from its trapezoids alone (the definition)?
@@ -409,7 +418,9 @@ fn check_nearest(a: &Analysis, motion: Motion, mv: Move) -> usize {
             .iter()
             .find(|r| r.label == n.label && r.final_phi == n.final_phi)
             .unwrap();
-        assert!(matches!(d.locate(n.mv.delta, n.mv.phi), Location::Inside(i) if d.regions[i].label == n.label));
+        assert!(
+            matches!(d.locate(n.mv.delta, n.mv.phi), Location::Inside(i) if d.regions[i].label == n.label)
+        );
         let got = linf(mv, n.mv);
         assert!(
             got <= n.distance_deg + NEAREST_SLACK_DEG + 1e-9,

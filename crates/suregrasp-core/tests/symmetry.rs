@@ -44,8 +44,16 @@ fn group_sizes(p: &Part, spec: &Spec) -> Vec<(&'static str, usize)> {
 
 #[test]
 fn the_shipped_regular_parts_turn_onto_themselves() {
-    let square = part(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, 0.25);
-    let octagon = part(&regular(8, 10.0, 22.5, [0.0, 0.0], 0), Some([0.0, 0.0]), 1.0);
+    let square = part(
+        &[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        None,
+        0.25,
+    );
+    let octagon = part(
+        &regular(8, 10.0, 22.5, [0.0, 0.0], 0),
+        Some([0.0, 0.0]),
+        1.0,
+    );
     let hex = part(&regular(6, 5.0, 0.0, [0.0, 0.0], 0), None, 0.3);
     let tri = common::triangle();
     for (p, order) in [(&square, 4), (&octagon, 8), (&hex, 6), (&tri, 1)] {
@@ -101,7 +109,11 @@ fn an_off_centre_cof_or_an_untouchable_edge_breaks_symmetry() {
     assert_eq!(s.order(), 2);
     assert!((s.rotations[0].angle_deg - 180.0).abs() < 1e-9);
     // A rectangle: only the half turn.
-    let rect = part(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None, 0.25);
+    let rect = part(
+        &[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]],
+        None,
+        0.25,
+    );
     assert_eq!(Symmetry::of(&rect, &Spec::nominal(&rect)).order(), 2);
     // Nearly regular, beyond the tolerance: no symmetry.
     let mut bent = regular(6, 5.0, 0.0, [0.0, 0.0], 0);
@@ -189,7 +201,8 @@ fn symmetric_grasps_have_turned_regions() {
                 })
                 .unwrap_or_else(|| panic!("no image of {:?} under {rot:?}", r.label));
             let turned = r.region.shifted(rot.phi_shift_deg);
-            let diff = turned.difference(&other.region).area() + other.region.difference(&turned).area();
+            let diff =
+                turned.difference(&other.region).area() + other.region.difference(&turned).area();
             assert!(diff < 1e-6 * r.region.area().max(1.0), "{diff}");
         }
     }
