@@ -1,6 +1,6 @@
 //! Cost of the analysis for random convex n-gons: the push-stability diagram alone, and the
 //! full set of diagrams (push-stability, seek/avoidance, both offset-grasp, squeeze-grasp,
-//! push-grasp), and the whole plan, nominal and under uncertainty.
+//! push-grasp), and the whole plan, nominal and under uncertainty; a query that explains.
 //!
 //! Run: `cargo bench -p suregrasp-core --bench diagrams`.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -98,5 +98,42 @@ fn plans(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, push, all, plans);
+/// A query of a move that is not guaranteed: the guaranteed diagram, the reason and the
+/// nearest guaranteed move of each grasp (nominal, and under a friction interval, where the
+/// reason samples and bisects the interval).
+fn explain(c: &mut Criterion) {
+    use suregrasp_core::diagram::Move;
+    use suregrasp_core::motion::Motion;
+    let interval = Uncertainty {
+        mu_min: 0.15,
+        mu_max: 0.6,
+        ..Uncertainty::exact(0.15)
+    };
+    for (name, u) in [
+        ("explain_nominal", None),
+        ("explain_friction", Some(interval)),
+    ] {
+        let mut g = c.benchmark_group(name);
+        g.sample_size(10);
+        for n in [3usize, 10, 30] {
+            let part = random_convex(n, 7);
+            let spec = u.map_or_else(|| Spec::nominal(&part), Spec::under);
+            let a = Analysis::new(&part, &spec).unwrap();
+            // A squeeze at the first move of a fixed list that is not guaranteed.
+            let mv = (0..360)
+                .map(|k| Move {
+                    delta: 70.0,
+                    phi: k as f64 + 0.5,
+                })
+                .find(|&m| !a.query(Motion::Squeeze, m).guaranteed)
+                .unwrap();
+            g.bench_with_input(BenchmarkId::from_parameter(n), &a, |b, a| {
+                b.iter(|| a.query(Motion::Squeeze, std::hint::black_box(mv)))
+            });
+        }
+        g.finish();
+    }
+}
+
+criterion_group!(benches, push, all, plans, explain);
 criterion_main!(benches);

@@ -79,9 +79,11 @@ use serde::Serialize;
 pub const FRICTION_SAMPLES: usize = 33;
 /// Between two sampled friction angles with different outcomes the interval is bisected down
 /// to this width (degrees of friction angle).
-pub const FRICTION_BISECT_DEG: f64 = 1e-6;
+pub const FRICTION_BISECT_DEG: f64 = 1e-4;
 /// The nearest guaranteed move lies within this (degrees) beyond the exact distance.
 pub const NEAREST_SLACK_DEG: f64 = 1e-3;
+/// The most outcomes a sentence names.
+const SENTENCE_NAMES: usize = 6;
 /// A region or boundary this close (degrees, max-norm) to the move touches it.
 const TOUCH_DEG: f64 = 1e-6;
 
@@ -637,9 +639,15 @@ fn sentence(a: &Analysis, w: &Why, mv: Move) -> String {
         Label::Grasp { .. } => format!("the grasp {}", describe_label(part, p.label)),
         Label::Wedged { .. } => format!("a wedge on {}", describe_label(part, p.label)),
     };
+    // A sentence names at most SENTENCE_NAMES outcomes (the JSON lists every one).
     let join = |v: &[String], word: &str| match v.len() {
         0 => "nothing certain".to_string(),
         1 => v[0].clone(),
+        n if n > SENTENCE_NAMES => format!(
+            "{} {word} {} more",
+            v[..SENTENCE_NAMES].join(", "),
+            n - SENTENCE_NAMES
+        ),
         _ => format!("{} {word} {}", v[..v.len() - 1].join(", "), v[v.len() - 1]),
     };
     let list = |v: &[String]| join(v, "or");

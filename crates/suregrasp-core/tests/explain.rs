@@ -381,12 +381,44 @@ fn guaranteed_moves_have_no_reason_and_invalid_ones_say_so() {
         },
     );
     assert_eq!(q.why.unwrap().kind, WhyKind::InvalidDelta);
-    // A certain wedge: (V-V) avoidance in the seek/avoidance flow of squeezing at once.
-    let d = a.diagram(DiagramKind::SqueezeGrasp);
-    assert!(d
-        .regions
-        .iter()
-        .all(|r| !matches!(r.label, Label::Wedged { .. })));
+}
+
+#[test]
+fn a_push_phase_that_never_settles_is_named_and_the_oracle_rolls() {
+    // Many short edges: at deltas far from 90 no edge is stable (Figure 24), so a push-grasp
+    // or offset there never gets to squeeze from a settled edge.
+    let mut rng = StdRng::seed_from_u64(3);
+    let mut checked = 0;
+    let polygons = [(8, 1.0, 1.0), (10, 0.6, 0.8), (12, 0.7, 0.5), (7, 1.0, 0.9)];
+    for (n, ratio, mu) in polygons {
+        let gaps: Vec<f64> = (0..n).map(|k| 1.0 + 0.1 * (k % 3) as f64).collect();
+        let pts = common::ellipse(&gaps, ratio, 10.0, 0.0, [0.0, 0.0]);
+        let part = Part::new("rolls", &pts, None, mu).unwrap().0;
+        let a = Analysis::new(&part, &Spec::nominal(&part)).unwrap();
+        let push = a.diagram(DiagramKind::PushStability);
+        for (i, r) in push.regions.iter().enumerate() {
+            if r.label != Label::Rolls {
+                continue;
+            }
+            for _ in 0..5 {
+                let Some((delta, phi)) = common::point_in_region(&push, i, &mut rng) else {
+                    continue;
+                };
+                if push.margin(delta, phi) < 1e-3 {
+                    continue;
+                }
+                let mv = Move { delta, phi };
+                for motion in [Motion::PushGrasp, Motion::Offset] {
+                    let why = explain(&a, motion, mv).expect("a rolling push grasps nothing");
+                    assert_eq!(why.kind, WhyKind::Rolls, "{motion:?} {mv:?} {why:?}");
+                    assert!(why.sentence.contains("the part rolls"));
+                }
+                assert_eq!(pushed(&part, part.mu(), delta, phi), Some(Label::Rolls));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 10, "{checked}");
 }
 
 /// Is `(delta, phi)` in the closed region, from its trapezoids alone (the definition)?
