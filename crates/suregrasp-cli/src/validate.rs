@@ -364,7 +364,7 @@ fn tables(part: &Part, a: &ValidateArgs, v: &DiagramValidation, t: &Timing) -> V
             l.push(format!(
                 "| {:.2} | {:.2} | {:.2} | {} | {} | {:.2} | {} | {} | {:.1} | {:.0} |",
                 d.sample.margin_deg,
-                d.sample.phi,
+                suregrasp_core::numeric::printed_angle(d.sample.phi, 2),
                 d.sample.delta,
                 d.sample.motion.name(),
                 d.sample

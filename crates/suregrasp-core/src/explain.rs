@@ -606,15 +606,17 @@ pub fn nearest(a: &Analysis, motion: Motion, mv: Move) -> Vec<Nearest> {
     }
     let g = a.diagram(motion.diagram_kind());
     let phi = norm360(mv.phi);
-    let delta = mv.delta.clamp(0.0, 180.0);
-    let off = (mv.delta - delta).abs();
+    // (An invalid delta too: the distance is to the region, wherever the move is.)
+    let delta = mv.delta;
     g.regions
         .iter()
         .filter(|r| matches!(r.label, Label::Grasp { .. } | Label::Edge { .. }))
         .filter_map(|r| {
-            let dist = r.region.distance(delta, phi) + off;
-            let s = dist - off + NEAREST_SLACK_DEG;
-            let square = Region::band(delta - s, delta + s, phi - s, phi + s);
+            let dist = r.region.distance(delta, phi);
+            let s = dist + NEAREST_SLACK_DEG;
+            // Beyond 180 in phi the square is the whole circle.
+            let sp = s.min(180.0);
+            let square = Region::band(delta - s, delta + s, phi - sp, phi + sp);
             let best = r.region.intersect(&square).best_move(phi)?;
             Some(Nearest {
                 label: r.label,

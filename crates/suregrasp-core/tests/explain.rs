@@ -525,6 +525,11 @@ fn the_nearest_guaranteed_move_is_guaranteed_and_nothing_is_closer() {
             }
         }
     }
+    // Moves that are no push at all (delta outside (0, 180)) get their nearest moves too.
+    let a = Analysis::new(&tri, &Spec::nominal(&tri)).unwrap();
+    for (delta, phi) in [(190.0, 100.0), (-5.0, 300.0), (180.0, 10.0)] {
+        assert!(check_nearest(&a, Motion::Push, Move { delta, phi }) >= 3);
+    }
     assert!(checked >= 30, "{checked}");
 }
 
