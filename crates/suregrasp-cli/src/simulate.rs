@@ -285,7 +285,7 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, motion: Motion, phi: f64, delt
             "{}: {}, phi {:.2}, delta {:.2}: {}",
             part.name(),
             motion.name(),
-            suregrasp_core::numeric::printed_angle(phi, 2),
+            phi,
             delta,
             outcome_name(r)
         )
@@ -293,7 +293,7 @@ pub fn snapshots_svg(part: &Part, r: &MoveResult, motion: Motion, phi: f64, delt
         format!(
             "{}: push, phi {:.2}, delta {:.2}: {} {}",
             part.name(),
-            suregrasp_core::numeric::printed_angle(phi, 2),
+            phi,
             delta,
             r.end.name(),
             match r.fingers.first() {
