@@ -208,6 +208,14 @@ impl Analysis {
     pub fn query(&self, motion: Motion, mv: Move) -> QueryReport {
         let mut q =
             crate::report::query(&self.part, &self.diagram(motion.diagram_kind()), motion, mv);
+        self.explain_into(&mut q, motion, mv);
+        q
+    }
+
+    /// Fill `q` (an answer for `mv` of `motion` from this analysis's diagram, e.g. by
+    /// [`crate::report::query`]) with why and the nearest guaranteed moves when it is not
+    /// guaranteed: what [`Analysis::query`] returns.
+    pub fn explain_into(&self, q: &mut QueryReport, motion: Motion, mv: Move) {
         if !q.guaranteed {
             q.why = crate::explain::explain(self, motion, mv)
                 .map(|w| crate::report::WhyReport::new(&self.part, &w));
@@ -216,7 +224,6 @@ impl Analysis {
                 .map(|n| crate::report::NearestReport::new(&self.part, n))
                 .collect();
         }
-        q
     }
 
     /// The rotations of the part onto itself that keep the spec ([`crate::symmetry`]).
