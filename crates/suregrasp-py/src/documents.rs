@@ -100,7 +100,7 @@ pub fn diagram_json(a: &Analysis, diagram: &Diagram) -> serde_json::Result<Strin
 pub fn plan_json(a: &Analysis, p: &Plan) -> serde_json::Result<String> {
     let u = stated(a);
     let doc = PlanDoc {
-        report: PlanReport::new(a.part(), p, u.as_ref()),
+        report: PlanReport::new(a.part(), p, u.as_ref()).with_symmetry(a.part(), &a.symmetry(), p),
         uncertainty: u,
         cof_region: stated_cof(a),
     };
