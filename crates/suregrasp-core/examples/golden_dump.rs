@@ -7,7 +7,8 @@
 //! paper's Figure 3 uncertainty, a tiny friction interval): every diagram's regions (label, final
 //! phi, area) and the label found at a fixed grid of probe moves, and the plan's candidates
 //! (grasp type, label, move, margin) and recommendation. Numbers are rounded (areas and margins
-//! to 1e-6, moves to 1e-4 degrees) so that rounding noise does not show.
+//! to 1e-6, moves to 1e-4 degrees) so that rounding noise does not show; with `GOLDEN_PRECISE=1`
+//! they are written unrounded.
 use rand::{Rng, SeedableRng};
 use serde_json::{json, Value};
 use std::io::Write;
@@ -18,7 +19,11 @@ use suregrasp_core::plan::{plan, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
 
 fn round(v: f64, step: f64) -> Value {
-    if v.is_finite() {
+    // GOLDEN_PRECISE=1 writes the values unrounded, to prove a change moves nothing beyond the
+    // last digits (compare with tight tolerances).
+    if v.is_finite() && std::env::var_os("GOLDEN_PRECISE").is_some() {
+        json!(v)
+    } else if v.is_finite() {
         json!((v / step).round() * step)
     } else {
         Value::Null

@@ -8,8 +8,9 @@
 //! trapezoid of `E_s` (a three-variable linear program, solved by enumerating its vertices)
 //! gives a feasible margin `s + own(E_s)`, and the extent of `E_s`'s pieces an upper bound;
 //! between them the interval is bisected on emptiness of `E_s` until it is narrower than
-//! [`BEST_TOL_DEG`]. (The first bracket is usually tight: a region's widest trapezoid holds the
-//! optimum unless the square must straddle a cut.)
+//! [`BEST_TOL_DEG`]. (The first lower bound is usually the optimum: a region's widest trapezoid
+//! holds the optimum unless the square must straddle a cut; so each new lower bound is tested
+//! first by one erosion just above it.)
 //!
 //! **The canonical centre.** The optimal centres form a set (a point, or a plateau: a segment
 //! or a larger piece when the region has parallel sides). The set is taken as
@@ -46,9 +47,22 @@ pub(super) fn best_move(r: &Region, phi_hint: f64) -> Option<BestMove> {
     }
     let (mut lo, mut hi) = (own(r), upper(r));
     let mut rounds = 0;
+    // The lower bound is usually the optimum already (the largest square in one trapezoid), so
+    // each new lower bound is first tested just above itself: one empty erosion there closes
+    // the bracket, where bisecting from a loose upper bound would take some 30 erosions.
+    // (Alternating with bisection: a lower bound creeping up by halves would otherwise be
+    // probed round after round.)
+    let (mut tested, mut probed_last) = (f64::NAN, false);
     while hi - lo > BEST_TOL_DEG && rounds < 200 {
         rounds += 1;
-        let mid = 0.5 * (lo + hi);
+        let mid = if lo != tested && !probed_last {
+            tested = lo;
+            probed_last = true;
+            lo + 0.5 * BEST_TOL_DEG
+        } else {
+            probed_last = false;
+            0.5 * (lo + hi)
+        };
         let e = r.erode(mid, mid);
         if e.is_empty() {
             hi = mid;
@@ -72,21 +86,63 @@ pub(super) fn best_move(r: &Region, phi_hint: f64) -> Option<BestMove> {
     })
 }
 
-/// The best margin of a square inside one trapezoid of `r` (0 for an empty region).
+/// The best margin of a square inside one trapezoid of `r`, or inside a pair of trapezoids
+/// continuing each other across the seam (0 for an empty region).
 fn own(r: &Region) -> f64 {
     r.traps
         .iter()
-        .filter_map(largest_square)
+        .copied()
+        .chain(across_seam(&r.traps))
+        .filter_map(|t| largest_square(&t))
         .map(|(_, m)| m)
         .fold(0.0, f64::max)
 }
 
+/// For each trapezoid whose top is `phi = 360` and each whose bottom is `phi = 0` over a
+/// common delta range, the one trapezoid they make across the seam (unwrapped: bottom below
+/// 0): a piece crossing the seam is stored cut there, and a square crossing it fits in
+/// neither half.
+fn across_seam(traps: &[Trapezoid]) -> Vec<Trapezoid> {
+    let tops: Vec<&Trapezoid> = traps
+        .iter()
+        .filter(|t| t.top_on_seam() && !t.bottom_on_seam())
+        .collect();
+    let mut out = Vec::new();
+    for b in traps
+        .iter()
+        .filter(|t| t.bottom_on_seam() && !t.top_on_seam())
+    {
+        for a in &tops {
+            let (d0, d1) = (a.d0.max(b.d0), a.d1.min(b.d1));
+            if d1 - d0 > ANGLE_TOL_DEG {
+                out.push(Trapezoid {
+                    d0,
+                    d1,
+                    lo0: a.lo(d0) - 360.0,
+                    lo1: a.lo(d1) - 360.0,
+                    hi0: b.hi(d0),
+                    hi1: b.hi(d1),
+                });
+            }
+        }
+    }
+    out
+}
+
 /// An upper bound of the best margin in `r`: no square is wider than the delta extent of the
-/// piece holding it, nor taller than its phi extent unless that wraps the circle.
+/// piece holding it, nor taller than its phi extent unless that wraps the circle. A piece that
+/// is one trapezoid (not a whole circle), or two continuing each other across the seam over
+/// the same deltas, bounds exactly: a square in `r` lies in one piece (the pieces are disjoint
+/// and a square is connected), and the largest square in a trapezoid is its linear program's
+/// optimum. This closes the bracket as soon as the erosion has shrunk every piece to one
+/// trapezoid, instead of bisecting the extent bound down to the tolerance.
 fn upper(r: &Region) -> f64 {
     r.components()
         .iter()
         .map(|c| {
+            if let Some(t) = as_one_trapezoid(&c.traps) {
+                return largest_square(&t).map_or(0.0, |(_, m)| m);
+            }
             let (d0, d1) = c.delta_range().unwrap_or((0.0, 0.0));
             let lo = c
                 .traps
@@ -106,6 +162,20 @@ fn upper(r: &Region) -> f64 {
             0.5 * (d1 - d0).min(phi_bound)
         })
         .fold(0.0, f64::max)
+}
+
+/// The piece `c` (connected) as one trapezoid of the cylinder, unwrapped, when it is one: a
+/// single trapezoid that is not a whole circle, or two across the seam over the same deltas.
+fn as_one_trapezoid(c: &[Trapezoid]) -> Option<Trapezoid> {
+    match c {
+        [t] if !(t.bottom_on_seam() && t.top_on_seam()) => Some(*t),
+        [a, b] => {
+            let same = (a.d0 - b.d0).abs() <= ANGLE_TOL_DEG && (a.d1 - b.d1).abs() <= ANGLE_TOL_DEG;
+            let glued = across_seam(c);
+            (same && glued.len() == 1).then(|| glued[0])
+        }
+        _ => None,
+    }
 }
 
 /// The middle of a (thin) piece: delta the middle of its extent, phi the middle of its
