@@ -177,7 +177,11 @@ impl Analysis {
 
     /// Every diagram, in the order of [`DiagramKind::ALL`].
     pub fn diagrams(&self) -> Vec<Diagram> {
-        DiagramKind::ALL.iter().map(|&k| self.diagram(k)).collect()
+        crate::uncertainty::all_guaranteed_from(
+            &self.part,
+            &self.spec.uncertainty,
+            &self.ingredients,
+        )
     }
 
     /// The same part without uncertainty, at the middle of the friction interval, avoiding the

@@ -179,13 +179,15 @@ impl CofRegion {
                     match (o, sense) {
                         (Orientation::Collinear, _) => {}
                         (o, None) => sense = Some(o),
-                        (o, Some(s)) if o != s => return Err(err(
-                            "cof.polygon",
-                            format!(
+                        (o, Some(s)) if o != s => {
+                            return Err(err(
+                                "cof.polygon",
+                                format!(
                                 "the polygon is not convex (it turns the other way at vertex {})",
                                 (i + 1) % m
                             ),
-                        )),
+                            ))
+                        }
                         _ => {}
                     }
                 }

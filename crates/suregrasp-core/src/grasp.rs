@@ -356,18 +356,44 @@ pub fn offset_grasp_plane2_with(part: &Part, a: &Ingredients) -> Diagram {
     )
 }
 
-/// The squeeze-grasp diagram (Figure 46): moves guaranteed whichever plane touches first.
-pub fn squeeze_grasp(part: &Part) -> Diagram {
-    squeeze_grasp_with(part, &Ingredients::new(part))
+/// Every diagram of [`DiagramKind::ALL`], in that order, from one analysis: the same diagrams
+/// as the single-kind functions, with the plane #1-first pieces computed once (offset plane
+/// #1, offset plane #2 and squeeze-grasp are all made from them; under a friction interval
+/// they are the costliest step, [`crate::outcomes::offset_grasp`]).
+pub fn all_diagrams_with(part: &Part, a: &Ingredients) -> Vec<Diagram> {
+    let sa = &a.squeeze;
+    let pieces = offset_pieces(part, a);
+    let swapped = swapped_seeks(sa);
+    let pieces2: Vec<(usize, Region)> = pieces
+        .iter()
+        .filter_map(|(s, r)| Some((swapped[*s]?, r.plane2_to_plane1())))
+        .collect();
+    let one = merge_by_seek(sa, pieces);
+    let two = merge_by_seek(sa, pieces2);
+    let squeeze = squeeze_from(part, sa, &one, &two);
+    let kinds = DiagramKind::ALL;
+    let offset = |kind, regions| Diagram::from_regions(kind, part.alpha(), regions, seek_lines(sa));
+    let out = vec![
+        a.push.clone(),
+        seek_avoidance_diagram_with(part, a),
+        offset(DiagramKind::OffsetGrasp, one),
+        offset(DiagramKind::OffsetGraspPlane2, two),
+        squeeze,
+        push_grasp_with(part, a),
+    ];
+    debug_assert!(out.iter().zip(kinds).all(|(d, k)| d.kind == k));
+    out
 }
 
-/// [`squeeze_grasp`] from a precomputed analysis.
-pub fn squeeze_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
-    let sa = &a.squeeze;
-    let one = merge_by_seek(sa, offset_pieces(part, a));
-    let two = merge_by_seek(sa, offset2_pieces(part, a));
+/// The squeeze-grasp diagram from the merged plane #1-first and plane #2-first regions.
+fn squeeze_from(
+    part: &Part,
+    sa: &SeekAvoidance,
+    one: &[LabelledRegion],
+    two: &[LabelledRegion],
+) -> Diagram {
     let mut regions = Vec::new();
-    for r1 in &one {
+    for r1 in one {
         if let Some(r2) = two.iter().find(|r2| r2.label == r1.label) {
             let region = r1.region.intersect(&r2.region);
             if !region.is_empty() {
@@ -385,6 +411,19 @@ pub fn squeeze_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
         regions,
         seek_lines(sa),
     )
+}
+
+/// The squeeze-grasp diagram (Figure 46): moves guaranteed whichever plane touches first.
+pub fn squeeze_grasp(part: &Part) -> Diagram {
+    squeeze_grasp_with(part, &Ingredients::new(part))
+}
+
+/// [`squeeze_grasp`] from a precomputed analysis.
+pub fn squeeze_grasp_with(part: &Part, a: &Ingredients) -> Diagram {
+    let sa = &a.squeeze;
+    let one = merge_by_seek(sa, offset_pieces(part, a));
+    let two = merge_by_seek(sa, offset2_pieces(part, a));
+    squeeze_from(part, sa, &one, &two)
 }
 
 /// The push-grasp diagram (Figure 58): push until settled, then squeeze.

@@ -243,6 +243,15 @@ pub(crate) fn guaranteed_from(
     erode(d, u)
 }
 
+/// Every diagram of [`DiagramKind::ALL`] from the ingredients `a`, eroded by `u`'s rectangle
+/// (the same as [`guaranteed_from`] kind by kind, sharing the offset pieces).
+pub(crate) fn all_guaranteed_from(part: &Part, u: &Uncertainty, a: &Ingredients) -> Vec<Diagram> {
+    crate::grasp::all_diagrams_with(part, a)
+        .into_iter()
+        .map(|d| erode(d, u))
+        .collect()
+}
+
 /// Erode every region of `d` by the uncertainty rectangle of `u`. The outlines are the eroded
 /// regions'; the seek lines (where the grasps are) are kept.
 pub fn erode(d: Diagram, u: &Uncertainty) -> Diagram {
