@@ -34,19 +34,24 @@ pub(super) fn combine(a: &[Trapezoid], b: &[Trapezoid], op: Op) -> Vec<Trapezoid
     let mut sa = Active::new(a);
     let mut sb = Active::new(b);
     let mut out = Vec::new();
+    // Buffers reused from strip to strip (a region operation runs per strip and per piece;
+    // allocating there was a third of a plan's time).
+    let mut scratch = Scratch::default();
+    let (mut pa, mut pb) = (Vec::new(), Vec::new());
     for w in xs.windows(2) {
         let (x0, x1) = (w[0], w[1]);
         if x1 - x0 <= ANGLE_TOL_DEG {
             continue;
         }
-        let (pa, pb) = (sa.slices(x0, x1), sb.slices(x0, x1));
+        sa.slices_into(x0, x1, &mut pa);
+        sb.slices_into(x0, x1, &mut pb);
         let skip = match op {
             Op::Union => pa.is_empty() && pb.is_empty(),
             Op::Intersect => pa.is_empty() || pb.is_empty(),
             Op::Difference => pa.is_empty(),
         };
         if !skip {
-            strip_op(x0, x1, &pa, &pb, op, &mut out);
+            strip_op(x0, x1, &pa, &pb, op, &mut out, &mut scratch);
         }
     }
     coalesce(out)
@@ -80,6 +85,19 @@ impl Iv {
     }
 }
 
+/// The working buffers of [`strip_op`].
+#[derive(Default)]
+struct Scratch {
+    /// Slices of both operands by the bottom of their phi extent: (bottom, top, index).
+    order: Vec<(f64, f64, usize)>,
+    /// The slices whose extent reaches the current bottom: (top, index).
+    active: Vec<(f64, usize)>,
+    cuts: Vec<f64>,
+    ia: Vec<Iv>,
+    ib: Vec<Iv>,
+    res: Vec<Iv>,
+}
+
 /// The operation on the slices `pa`, `pb` of one elementary strip `[x0, x1]`.
 fn strip_op(
     x0: f64,
@@ -88,36 +106,48 @@ fn strip_op(
     pb: &[Trapezoid],
     op: Op,
     out: &mut Vec<Trapezoid>,
+    sc: &mut Scratch,
 ) {
     // Sides can only cross between slices whose phi extents over the strip overlap (slices
     // stacked one above the other, the common case, have none): find those pairs by a sweep
     // over the extents, then their sides' crossings.
-    let slices: Vec<&Trapezoid> = pa.iter().chain(pb).collect();
-    let mut order: Vec<usize> = (0..slices.len()).collect();
-    let ext = |t: &Trapezoid| (t.lo0.min(t.lo1), t.hi0.max(t.hi1));
-    order.sort_by(|&i, &j| ext(slices[i]).0.total_cmp(&ext(slices[j]).0));
-    let mut cuts = vec![x0, x1];
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        let (lo, _) = ext(slices[i]);
-        active.retain(|&j| ext(slices[j]).1 >= lo);
-        for &j in &active {
-            let (a, b) = (slices[i], slices[j]);
+    let slice = |i: usize| {
+        if i < pa.len() {
+            &pa[i]
+        } else {
+            &pb[i - pa.len()]
+        }
+    };
+    sc.order.clear();
+    sc.order.extend(
+        pa.iter()
+            .chain(pb)
+            .enumerate()
+            .map(|(i, t)| (t.lo0.min(t.lo1), t.hi0.max(t.hi1), i)),
+    );
+    sc.order.sort_by(|p, q| p.0.total_cmp(&q.0));
+    sc.cuts.clear();
+    sc.cuts.extend([x0, x1]);
+    sc.active.clear();
+    for &(lo, hi, i) in &sc.order {
+        sc.active.retain(|&(top, _)| top >= lo);
+        for &(_, j) in &sc.active {
+            let (a, b) = (slice(i), slice(j));
             for p in [(a.lo0, a.lo1), (a.hi0, a.hi1)] {
                 for q in [(b.lo0, b.lo1), (b.hi0, b.hi1)] {
                     let (f0, f1) = (p.0 - q.0, p.1 - q.1);
                     if f0 * f1 < 0.0 {
-                        cuts.push(x0 + f0 / (f0 - f1) * (x1 - x0));
+                        sc.cuts.push(x0 + f0 / (f0 - f1) * (x1 - x0));
                     }
                 }
             }
         }
-        active.push(i);
+        sc.active.push((hi, i));
     }
-    cuts.sort_by(f64::total_cmp);
+    sc.cuts.sort_by(f64::total_cmp);
     let at = |l: (f64, f64), u: f64| l.0 + (l.1 - l.0) * (u - x0) / (x1 - x0);
-    for w in cuts.windows(2) {
-        let (u0, u1) = (w[0], w[1]);
+    for w in 0..sc.cuts.len().saturating_sub(1) {
+        let (u0, u1) = (sc.cuts[w], sc.cuts[w + 1]);
         if u1 - u0 <= ANGLE_TOL_DEG {
             continue;
         }
@@ -125,25 +155,29 @@ fn strip_op(
             v0: at(l, u0),
             v1: at(l, u1),
         };
-        let ivs = |p: &[Trapezoid]| {
-            merged(
-                p.iter()
-                    .map(|t| Iv {
-                        lo: side((t.lo0, t.lo1)),
-                        hi: side((t.hi0, t.hi1)),
-                    })
-                    .collect(),
-            )
+        let ivs = |p: &[Trapezoid], into: &mut Vec<Iv>| {
+            into.clear();
+            into.extend(p.iter().map(|t| Iv {
+                lo: side((t.lo0, t.lo1)),
+                hi: side((t.hi0, t.hi1)),
+            }));
+            merge_in_place(into);
         };
-        let (ia, ib) = (ivs(pa), ivs(pb));
-        let res = match op {
-            Op::Union => merged(ia.into_iter().chain(ib).collect()),
-            Op::Intersect => intersect(&ia, &ib),
-            Op::Difference => difference(&ia, &ib),
-        };
+        ivs(pa, &mut sc.ia);
+        ivs(pb, &mut sc.ib);
+        sc.res.clear();
+        match op {
+            Op::Union => {
+                sc.res.extend_from_slice(&sc.ia);
+                sc.res.extend_from_slice(&sc.ib);
+                merge_in_place(&mut sc.res);
+            }
+            Op::Intersect => intersect(&sc.ia, &sc.ib, &mut sc.res),
+            Op::Difference => difference(&sc.ia, &sc.ib, &mut sc.res),
+        }
         // (Interpolation may overshoot the circle by a rounding error: clamp.)
         let c = |v: f64| v.clamp(0.0, 360.0);
-        for iv in res {
+        for iv in &sc.res {
             if !iv.thick() {
                 continue;
             }
@@ -161,26 +195,26 @@ fn strip_op(
 }
 
 /// Sorted, with overlapping and touching intervals merged (no sides cross in the piece, so the
-/// order at the middle holds throughout).
-fn merged(mut v: Vec<Iv>) -> Vec<Iv> {
+/// order at the middle holds throughout), in place.
+fn merge_in_place(v: &mut Vec<Iv>) {
     v.retain(Iv::thick);
     v.sort_by(|p, q| p.lo.mid().total_cmp(&q.lo.mid()));
-    let mut out: Vec<Iv> = Vec::with_capacity(v.len());
-    for iv in v {
-        match out.last_mut() {
-            Some(cur) if iv.lo.mid() <= cur.hi.mid() + ANGLE_TOL_DEG => {
-                if iv.hi.mid() > cur.hi.mid() {
-                    cur.hi = iv.hi;
-                }
+    let mut n = 0;
+    for k in 0..v.len() {
+        let iv = v[k];
+        if n > 0 && iv.lo.mid() <= v[n - 1].hi.mid() + ANGLE_TOL_DEG {
+            if iv.hi.mid() > v[n - 1].hi.mid() {
+                v[n - 1].hi = iv.hi;
             }
-            _ => out.push(iv),
+        } else {
+            v[n] = iv;
+            n += 1;
         }
     }
-    out
+    v.truncate(n);
 }
 
-fn intersect(a: &[Iv], b: &[Iv]) -> Vec<Iv> {
-    let mut out = Vec::new();
+fn intersect(a: &[Iv], b: &[Iv], out: &mut Vec<Iv>) {
     let (mut i, mut j) = (0, 0);
     while i < a.len() && j < b.len() {
         let lo = if a[i].lo.mid() >= b[j].lo.mid() {
@@ -202,11 +236,9 @@ fn intersect(a: &[Iv], b: &[Iv]) -> Vec<Iv> {
             j += 1;
         }
     }
-    out
 }
 
-fn difference(a: &[Iv], b: &[Iv]) -> Vec<Iv> {
-    let mut out = Vec::new();
+fn difference(a: &[Iv], b: &[Iv], out: &mut Vec<Iv>) {
     for x in a {
         let mut lo = x.lo;
         for y in b {
@@ -224,7 +256,6 @@ fn difference(a: &[Iv], b: &[Iv]) -> Vec<Iv> {
             out.push(Iv { lo, hi: x.hi });
         }
     }
-    out
 }
 
 /// A sweep over delta keeping the trapezoids that span the current strip (cost per strip: the
@@ -249,6 +280,12 @@ impl<'a> Active<'a> {
     }
     /// The trapezoids spanning `[x0, x1]` (called with increasing strips), restricted to it.
     pub(super) fn slices(&mut self, x0: f64, x1: f64) -> Vec<Trapezoid> {
+        let mut v = Vec::new();
+        self.slices_into(x0, x1, &mut v);
+        v
+    }
+    /// [`Active::slices`] into `out` (cleared first).
+    pub(super) fn slices_into(&mut self, x0: f64, x1: f64, out: &mut Vec<Trapezoid>) {
         while self.next < self.by_start.len()
             && self.set[self.by_start[self.next]].d0 <= x0 + ANGLE_TOL_DEG
         {
@@ -257,20 +294,18 @@ impl<'a> Active<'a> {
         }
         let set = self.set;
         self.active.retain(|&i| set[i].d1 >= x1 - ANGLE_TOL_DEG);
-        self.active
-            .iter()
-            .map(|&i| {
-                let t = &set[i];
-                Trapezoid {
-                    d0: x0,
-                    d1: x1,
-                    lo0: t.lo(x0),
-                    lo1: t.lo(x1),
-                    hi0: t.hi(x0),
-                    hi1: t.hi(x1),
-                }
-            })
-            .collect()
+        out.clear();
+        out.extend(self.active.iter().map(|&i| {
+            let t = &set[i];
+            Trapezoid {
+                d0: x0,
+                d1: x1,
+                lo0: t.lo(x0),
+                lo1: t.lo(x1),
+                hi0: t.hi(x0),
+                hi1: t.hi(x1),
+            }
+        }));
     }
 }
 
@@ -279,10 +314,12 @@ impl<'a> Active<'a> {
 pub(super) fn coalesce(mut v: Vec<Trapezoid>) -> Vec<Trapezoid> {
     v.sort_by(|p, q| p.d0.total_cmp(&q.d0).then(p.lo0.total_cmp(&q.lo0)));
     let mut out: Vec<Trapezoid> = Vec::with_capacity(v.len());
-    // Trapezoids of `out` by where they end (quantised; neighbours looked up too), so that each
-    // continuation is found among the few ending at the same delta with the same bottom.
-    let key = |d: f64| (d / COALESCE_KEY).round() as i64;
-    let mut by_end: std::collections::HashMap<i64, Vec<usize>> = Default::default();
+    // The trapezoids of `out` not yet ended before the current delta (the groups come by
+    // increasing left side, so one that ended earlier is never continued): each continuation
+    // is found among the few ending at the current delta.
+    let mut open: Vec<usize> = Vec::new();
+    let mut cands: Vec<usize> = Vec::new();
+    let mut used: Vec<bool> = Vec::new();
     let mut i = 0;
     while i < v.len() {
         let d0 = v[i].d0;
@@ -291,16 +328,16 @@ pub(super) fn coalesce(mut v: Vec<Trapezoid>) -> Vec<Trapezoid> {
             j += 1;
         }
         // Candidates ending here, by bottom.
-        let k = key(d0);
-        let mut cands: Vec<usize> = (k - 1..=k + 1)
-            .filter_map(|k| by_end.get(&k))
-            .flatten()
-            .copied()
-            .filter(|&c| (out[c].d1 - d0).abs() <= ANGLE_TOL_DEG)
-            .collect();
+        open.retain(|&c| out[c].d1 >= d0 - ANGLE_TOL_DEG);
+        cands.clear();
+        cands.extend(
+            open.iter()
+                .copied()
+                .filter(|&c| (out[c].d1 - d0).abs() <= ANGLE_TOL_DEG),
+        );
         cands.sort_by(|&a, &b| out[a].lo1.total_cmp(&out[b].lo1).then(a.cmp(&b)));
-        cands.dedup();
-        let mut used = vec![false; cands.len()];
+        used.clear();
+        used.resize(cands.len(), false);
         for t in &v[i..j] {
             let from = cands.partition_point(|&c| out[c].lo1 < t.lo0 - ANGLE_TOL_DEG);
             let mut cont = None;
@@ -318,30 +355,24 @@ pub(super) fn coalesce(mut v: Vec<Trapezoid>) -> Vec<Trapezoid> {
                     break;
                 }
             }
-            let idx = match cont {
+            match cont {
                 Some((m, c)) => {
                     used[m] = true;
                     out[c].d1 = t.d1;
                     out[c].lo1 = t.lo1;
                     out[c].hi1 = t.hi1;
-                    c
                 }
                 None => {
                     out.push(*t);
-                    out.len() - 1
+                    open.push(out.len() - 1);
                 }
-            };
-            by_end.entry(key(out[idx].d1)).or_default().push(idx);
+            }
         }
         i = j;
     }
     out.sort_by(|p, q| p.d0.total_cmp(&q.d0).then(p.lo0.total_cmp(&q.lo0)));
     out
 }
-
-/// The quantum (degrees) of the end-delta index in [`coalesce`]: well above the tolerance, so
-/// equal ends fall in one key or its neighbour.
-const COALESCE_KEY: f64 = 1e-6;
 
 /// `true` when `(x2, y2)` continues the line through `(x0, y0)`, `(x1, y1)` (to within the
 /// angle tolerance, measured as a phi offset at `x2`).
