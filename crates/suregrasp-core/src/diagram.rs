@@ -186,40 +186,47 @@ pub struct Boundary {
 impl Boundary {
     /// A segment with unwrapped phi, cut at the seam and wrapped into `[0, 360]`.
     pub fn wrapped(kind: BoundaryKind, from: [f64; 2], to: [f64; 2]) -> Vec<Boundary> {
+        let mut out = Vec::new();
+        Boundary::wrapped_into(kind, from, to, &mut out);
+        out
+    }
+
+    /// [`Boundary::wrapped`], appended to `out` (no allocation per segment: diagrams add every
+    /// outline segment of every region this way).
+    pub fn wrapped_into(kind: BoundaryKind, from: [f64; 2], to: [f64; 2], out: &mut Vec<Boundary>) {
         if (from[0] - to[0]).abs() + (from[1] - to[1]).abs() <= ANGLE_TOL_DEG {
-            return Vec::new();
+            return;
         }
         let (a, b) = if from[1] <= to[1] {
             (from, to)
         } else {
             (to, from)
         };
+        let lerp = |s: f64| [a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])];
+        let mut piece = |s0: f64, s1: f64| {
+            let (p, q) = (lerp(s0), lerp(s1));
+            if (p[0] - q[0]).abs() + (p[1] - q[1]).abs() <= ANGLE_TOL_DEG {
+                return;
+            }
+            let base = (0.5 * (p[1] + q[1]) / 360.0).floor() * 360.0;
+            out.push(Boundary {
+                kind,
+                from: [p[0], p[1] - base],
+                to: [q[0], q[1] - base],
+            });
+        };
         // Cut at every multiple of 360 strictly inside.
-        let mut cuts = vec![0.0];
+        let mut prev = 0.0;
         let mut k = (a[1] / 360.0).floor() + 1.0;
         while k * 360.0 < b[1] {
             let s = (k * 360.0 - a[1]) / (b[1] - a[1]);
             if s > 0.0 && s < 1.0 {
-                cuts.push(s);
+                piece(prev, s);
+                prev = s;
             }
             k += 1.0;
         }
-        cuts.push(1.0);
-        let lerp = |s: f64| [a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])];
-        cuts.windows(2)
-            .filter_map(|w| {
-                let (p, q) = (lerp(w[0]), lerp(w[1]));
-                if (p[0] - q[0]).abs() + (p[1] - q[1]).abs() <= ANGLE_TOL_DEG {
-                    return None;
-                }
-                let base = (0.5 * (p[1] + q[1]) / 360.0).floor() * 360.0;
-                Some(Boundary {
-                    kind,
-                    from: [p[0], p[1] - base],
-                    to: [q[0], q[1] - base],
-                })
-            })
-            .collect()
+        piece(prev, 1.0);
     }
 }
 
@@ -280,7 +287,7 @@ impl Diagram {
     ) -> Diagram {
         for r in &regions {
             for (a, b) in r.region.outline() {
-                extra.extend(Boundary::wrapped(BoundaryKind::Outline, a, b));
+                Boundary::wrapped_into(BoundaryKind::Outline, a, b, &mut extra);
             }
         }
         Diagram {

@@ -20,24 +20,24 @@ pub(super) struct DirSeg {
 /// The boundary of the canonical trapezoids `t`: on the cylinder when `cylinder`, else in the
 /// strip `phi in [0, 360]`.
 pub(super) fn boundary(t: &[Trapezoid], cylinder: bool) -> Vec<DirSeg> {
-    let mut segs = Vec::new();
+    let mut segs = Vec::with_capacity(3 * t.len());
     // Trapezoids by right side, to find the ones ending where another starts.
     let mut by_end: Vec<usize> = (0..t.len()).collect();
     by_end.sort_by(|&i, &j| t[i].d1.total_cmp(&t[j].d1));
-    let ending_at = |d: f64| {
+    let ending_at = |d: f64, into: &mut Vec<(f64, f64)>| {
         let a = by_end.partition_point(|&i| t[i].d1 < d - ANGLE_TOL_DEG);
         let b = by_end.partition_point(|&i| t[i].d1 <= d + ANGLE_TOL_DEG);
-        by_end[a..b]
-            .iter()
-            .map(|&i| (t[i].lo1, t[i].hi1))
-            .collect::<Vec<_>>()
+        into.clear();
+        into.extend(by_end[a..b].iter().map(|&i| (t[i].lo1, t[i].hi1)));
     };
-    let starting_at = |d: f64| {
+    let starting_at = |d: f64, into: &mut Vec<(f64, f64)>| {
         let a = t.partition_point(|p| p.d0 < d - ANGLE_TOL_DEG);
         let b = t.partition_point(|p| p.d0 <= d + ANGLE_TOL_DEG);
-        t[a..b].iter().map(|p| (p.lo0, p.hi0)).collect::<Vec<_>>()
+        into.clear();
+        into.extend(t[a..b].iter().map(|p| (p.lo0, p.hi0)));
     };
     let (mut seam_bottom, mut seam_top) = (Vec::new(), Vec::new());
+    let (mut cover, mut sides) = (Vec::new(), Vec::new());
     for tr in t {
         if cylinder && tr.bottom_on_seam() {
             seam_bottom.push((tr.d0, tr.d1));
@@ -57,13 +57,17 @@ pub(super) fn boundary(t: &[Trapezoid], cylinder: bool) -> Vec<DirSeg> {
         }
         // Left side: the part not covered by a trapezoid ending here (region to its right,
         // so directed down); right side likewise (directed up).
-        for (a, b) in interval_difference((tr.lo0, tr.hi0), &ending_at(tr.d0)) {
+        ending_at(tr.d0, &mut cover);
+        interval_difference_into((tr.lo0, tr.hi0), &mut cover, &mut sides);
+        for &(a, b) in &sides {
             segs.push(DirSeg {
                 from: [tr.d0, b],
                 to: [tr.d0, a],
             });
         }
-        for (a, b) in interval_difference((tr.lo1, tr.hi1), &starting_at(tr.d1)) {
+        starting_at(tr.d1, &mut cover);
+        interval_difference_into((tr.lo1, tr.hi1), &mut cover, &mut sides);
+        for &(a, b) in &sides {
             segs.push(DirSeg {
                 from: [tr.d1, a],
                 to: [tr.d1, b],
@@ -215,11 +219,17 @@ pub(super) fn signed_area(r: &[[f64; 2]]) -> f64 {
 
 /// `(a, b)` minus the union of `cover`, as intervals.
 pub(super) fn interval_difference(iv: (f64, f64), cover: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    let mut cov: Vec<(f64, f64)> = cover.to_vec();
-    cov.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut out = Vec::new();
+    let (mut cov, mut out) = (cover.to_vec(), Vec::new());
+    interval_difference_into(iv, &mut cov, &mut out);
+    out
+}
+
+/// [`interval_difference`] into `out` (cleared first); `cover` is sorted in place.
+fn interval_difference_into(iv: (f64, f64), cover: &mut [(f64, f64)], out: &mut Vec<(f64, f64)>) {
+    cover.sort_by(|x, y| x.0.total_cmp(&y.0));
+    out.clear();
     let mut cur = iv.0;
-    for (a, b) in cov {
+    for &(a, b) in cover.iter() {
         if a > cur {
             out.push((cur, a.min(iv.1)));
         }
@@ -232,7 +242,6 @@ pub(super) fn interval_difference(iv: (f64, f64), cover: &[(f64, f64)]) -> Vec<(
         out.push((cur, iv.1));
     }
     out.retain(|(a, b)| b - a > ANGLE_TOL_DEG);
-    out
 }
 
 /// Sorted, merged union of intervals.
