@@ -23,6 +23,32 @@ fn random_convex(n: usize, seed: u64, aspect: f64) -> Part {
     Part::new("random", &pts, None, 0.3).expect("valid part").0
 }
 
+/// A rounded rectangle `2 aspect x 2` with `n` vertices on its four corner arcs (radius 0.5):
+/// long flat sides, so squeeze grasps survive the Figure 3 uncertainty at every `n`.
+fn rounded(n: usize, aspect: f64) -> Part {
+    let (hx, hy, r) = (aspect, 1.0, 0.5);
+    let per = n.div_ceil(4).max(1);
+    let mut pts = Vec::new();
+    for (k, (cx, cy)) in [
+        (hx - r, hy - r),
+        (-(hx - r), hy - r),
+        (-(hx - r), -(hy - r)),
+        (hx - r, -(hy - r)),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for j in 0..per {
+            if pts.len() == n {
+                break;
+            }
+            let a = (k as f64 + (j as f64 + 0.5) / per as f64) * std::f64::consts::FRAC_PI_2;
+            pts.push([cx + r * a.cos(), cy + r * a.sin()]);
+        }
+    }
+    Part::new("rounded", &pts, None, 0.3).expect("valid part").0
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map_or("nominal", String::as_str);
@@ -30,7 +56,11 @@ fn main() {
     let iters: usize = args.get(3).map_or(100, |s| s.parse().expect("ITERS"));
     let aspect: f64 = args.get(4).map_or(1.5, |s| s.parse().expect("ASPECT"));
     let seed: u64 = args.get(5).map_or(7, |s| s.parse().expect("SEED"));
-    let part = random_convex(n, seed, aspect);
+    let part = if std::env::var_os("ROUNDED").is_some() {
+        rounded(n, aspect)
+    } else {
+        random_convex(n, seed, aspect)
+    };
     let fig3 = Uncertainty {
         mu_min: 0.15,
         mu_max: 0.35,

@@ -131,12 +131,16 @@ impl Target for PushGraspTarget {
     }
 }
 
+/// `reach` per (basin, edge position, unwrapped turn), hashed with a fixed-seed fast hasher
+/// (the keys are small integers; no untrusted input).
+type ReachCache = HashMap<(usize, usize, i64), Option<f64>, foldhash::fast::FixedState>;
+
 /// Offset-grasp: the trajectory must stay in the start's basin, so the edge reached must lie
 /// in it (unwrapped in the basin's frame) for that friction.
 struct OffsetTarget<'a> {
     family: &'a BasinFamily,
     /// `reach` per (basin, edge position, unwrapped position): it does not depend on delta.
-    cache: std::cell::RefCell<HashMap<(usize, usize, i64), Option<f64>>>,
+    cache: std::cell::RefCell<ReachCache>,
 }
 
 impl Target for OffsetTarget<'_> {

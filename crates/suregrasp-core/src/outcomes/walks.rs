@@ -340,7 +340,9 @@ pub(super) struct Flows {
     fu_brk: Vec<bool>,
 }
 
-type Walk = Vec<(Alphas, Sink)>;
+/// A walk's pieces: almost always one or two, so stored inline (a heap vector per walk was
+/// a third of an uncertain plan's time in the allocator).
+type Walk = smallvec::SmallVec<[(Alphas, Sink); 2]>;
 
 impl Walker<'_> {
     fn full(&self) -> Alphas {
@@ -362,7 +364,7 @@ impl Walker<'_> {
     fn fd_rule(&self, f: &Flows, p: usize) -> (Walk, bool) {
         let n = self.n;
         if self.forbidden_edge[p] {
-            return (vec![(self.full(), Sink::Fail)], true);
+            return (smallvec::smallvec![(self.full(), Sink::Fail)], true);
         }
         let w = (p + n - 1) % n;
         let (caught, rest) = self.catch(self.full(), f.up[w]);
@@ -384,7 +386,7 @@ impl Walker<'_> {
     fn fu_rule(&self, f: &Flows, p: usize) -> (Walk, bool) {
         let n = self.n;
         if self.forbidden_edge[p] {
-            return (vec![(self.full(), Sink::Fail)], true);
+            return (smallvec::smallvec![(self.full(), Sink::Fail)], true);
         }
         let (caught, rest) = self.catch(self.full(), f.dn[p]);
         let mut out: Walk = caught
@@ -407,8 +409,8 @@ impl Walker<'_> {
         let mut f = Flows {
             up,
             dn,
-            fd: vec![Vec::new(); n],
-            fu: vec![Vec::new(); n],
+            fd: vec![Walk::new(); n],
+            fu: vec![Walk::new(); n],
             fd_brk: vec![false; n],
             fu_brk: vec![false; n],
         };
@@ -429,7 +431,7 @@ impl Walker<'_> {
                 let strip = self.strip_from(&f.up, &f.dn);
                 let mut seed = Vec::new();
                 self.walk_down(&strip, 0, &mut seed);
-                f.fd[0] = seed;
+                f.fd[0] = seed.into_iter().collect();
                 0
             }
         };
