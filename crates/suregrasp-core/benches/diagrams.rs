@@ -1,8 +1,13 @@
-//! Cost of the analysis for random convex n-gons: the push-stability diagram alone, and the
-//! full set of diagrams (push-stability, seek/avoidance, both offset-grasp, squeeze-grasp,
-//! push-grasp), and the whole plan, nominal and under uncertainty.
+//! Cost of the analysis for random convex n-gons: the push-stability diagram alone, the five
+//! squeezing diagrams from precomputed ingredients (`all_diagrams`), all six diagrams of one
+//! request from the part (`six_diagrams`: ingredients included), and the whole plan, nominal
+//! and under the paper's Figure 3 uncertainty; and the Figure 3 plan of parts that keep
+//! guaranteed grasps under it (`plan_uncertain_grasping`: the paper's triangle, rounded
+//! rectangles), so that the best-move search is measured too.
 //!
-//! Run: `cargo bench -p suregrasp-core --bench diagrams`.
+//! Run: `cargo bench -p suregrasp-core --bench diagrams` (the README's table:
+//! `-- --warm-up-time 1 --measurement-time 3`; the plot: `cargo run --release -p
+//! suregrasp-core --example bench_plot`).
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::{Rng, SeedableRng};
 use suregrasp_core::analysis::{Analysis, Spec};
@@ -10,9 +15,10 @@ use suregrasp_core::grasp::{
     offset_grasp_plane2_with, offset_grasp_with, push_grasp_with, seek_avoidance_diagram,
     squeeze_grasp_with, Ingredients,
 };
+use suregrasp_core::part::Part;
 use suregrasp_core::plan::plan;
+use suregrasp_core::push::push_stability;
 use suregrasp_core::uncertainty::Uncertainty;
-use suregrasp_core::{part::Part, push::push_stability};
 
 const SIZES: [usize; 5] = [3, 10, 100, 1000, 10000];
 
@@ -29,6 +35,51 @@ fn random_convex(n: usize, seed: u64) -> Part {
         .collect();
     Part::new("random", &pts, None, 0.3).expect("valid part").0
 }
+
+/// A rounded rectangle `4 x 2` with `n` vertices on its four corner arcs (radius 0.5), or the
+/// paper's triangle for `n = 3`: long flat sides, so squeeze grasps survive the Figure 3
+/// uncertainty at every size (asserted where they are benchmarked).
+fn grasping_part(n: usize) -> Part {
+    if n == 3 {
+        return Part::new(
+            "triangle",
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        )
+        .expect("valid part")
+        .0;
+    }
+    let (hx, hy, r) = (2.0, 1.0, 0.5);
+    let per = n.div_ceil(4);
+    let corners = [
+        (hx - r, hy - r),
+        (-(hx - r), hy - r),
+        (-(hx - r), -(hy - r)),
+        (hx - r, -(hy - r)),
+    ];
+    let mut pts = Vec::new();
+    for (k, (cx, cy)) in corners.into_iter().enumerate() {
+        for j in 0..per {
+            if pts.len() < n {
+                let a = (k as f64 + (j as f64 + 0.5) / per as f64) * std::f64::consts::FRAC_PI_2;
+                pts.push([cx + r * a.cos(), cy + r * a.sin()]);
+            }
+        }
+    }
+    let part = Part::new("rounded", &pts, None, 0.3).expect("valid part").0;
+    assert_eq!(part.len(), n, "every vertex is on the hull");
+    part
+}
+
+/// The paper's Figure 3 setting.
+const FIGURE3: Uncertainty = Uncertainty {
+    mu_min: 0.15,
+    mu_max: 0.35,
+    phi: 5.0,
+    ori: 50.0,
+    delta: 5.0,
+};
 
 fn push(c: &mut Criterion) {
     let mut g = c.benchmark_group("push_stability");
@@ -63,16 +114,26 @@ fn all(c: &mut Criterion) {
     g.finish();
 }
 
+/// All six diagrams of one request, from the part (ingredients included), nominal.
+fn six(c: &mut Criterion) {
+    let mut g = c.benchmark_group("six_diagrams");
+    for n in SIZES {
+        let part = random_convex(n, 7);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+            b.iter(|| {
+                Analysis::new(std::hint::black_box(p), &Spec::nominal(p))
+                    .unwrap()
+                    .diagrams()
+            })
+        });
+    }
+    g.finish();
+}
+
 /// The whole plan (every diagram, best move per grasp), nominal and under the paper's Figure 3
 /// uncertainty (robust flows, erosion of every region, best moves of the guaranteed regions).
 fn plans(c: &mut Criterion) {
-    let u = Uncertainty {
-        mu_min: 0.15,
-        mu_max: 0.35,
-        phi: 5.0,
-        ori: 50.0,
-        delta: 5.0,
-    };
     for (name, uncertain) in [("plan_nominal", false), ("plan_uncertain", true)] {
         let mut g = c.benchmark_group(name);
         g.sample_size(10);
@@ -85,7 +146,7 @@ fn plans(c: &mut Criterion) {
             g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
                 b.iter(|| {
                     if uncertain {
-                        Analysis::new(std::hint::black_box(p), &Spec::under(u))
+                        Analysis::new(std::hint::black_box(p), &Spec::under(FIGURE3))
                             .unwrap()
                             .plan()
                     } else {
@@ -96,7 +157,28 @@ fn plans(c: &mut Criterion) {
         }
         g.finish();
     }
+    // Parts with guaranteed grasps under Figure 3 (the random n-gons above mostly have none
+    // from 10 vertices on, so their plans skip the best-move search).
+    let mut g = c.benchmark_group("plan_uncertain_grasping");
+    g.sample_size(10);
+    for n in [3, 10, 100, 1000] {
+        let part = grasping_part(n);
+        let a = Analysis::new(&part, &Spec::under(FIGURE3)).unwrap();
+        assert!(
+            a.plan().recommended.is_some(),
+            "the {n}-vertex benchmark part keeps a guaranteed grasp"
+        );
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+            b.iter(|| {
+                Analysis::new(std::hint::black_box(p), &Spec::under(FIGURE3))
+                    .unwrap()
+                    .plan()
+            })
+        });
+    }
+    g.finish();
 }
 
-criterion_group!(benches, push, all, plans);
+criterion_group!(benches, push, all, six, plans);
 criterion_main!(benches);

@@ -1,10 +1,13 @@
 //! A fixed workload for profilers (callgrind, perf): plan or diagrams of a random convex
 //! n-gon, repeated.
 //!
-//! Run: `cargo run --release -p suregrasp-core --example profile_plan -- MODE N ITERS [ASPECT]`
+//! Run: `cargo run --release -p suregrasp-core --example profile_plan -- MODE N ITERS [ASPECT]
+//! [SEED]`
 //! with MODE `nominal`, `uncertain` (the paper's Figure 3 setting) or `diagrams` (all six
 //! nominal diagrams); the part is the benchmarks' random n-gon on an ellipse of half-axes
-//! `ASPECT x 1` (default 1.5).
+//! `2 ASPECT x 2` (default 1.5: the benchmarks' 3 x 2), seed `SEED` (default 7), or with
+//! `ROUNDED=1` the rounded rectangle `2 ASPECT x 2` of `plan_uncertain_grasping` (ASPECT 2;
+//! the paper's triangle for N = 3).
 use rand::{Rng, SeedableRng};
 use suregrasp_core::analysis::{Analysis, Spec};
 use suregrasp_core::part::Part;
@@ -56,7 +59,17 @@ fn main() {
     let iters: usize = args.get(3).map_or(100, |s| s.parse().expect("ITERS"));
     let aspect: f64 = args.get(4).map_or(1.5, |s| s.parse().expect("ASPECT"));
     let seed: u64 = args.get(5).map_or(7, |s| s.parse().expect("SEED"));
-    let part = if std::env::var_os("ROUNDED").is_some() {
+    let part = if std::env::var_os("ROUNDED").is_some() && n == 3 {
+        // (As in the benchmarks: the paper's triangle stands for the 3-vertex grasping part.)
+        Part::new(
+            "triangle",
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        )
+        .unwrap()
+        .0
+    } else if std::env::var_os("ROUNDED").is_some() {
         rounded(n, aspect)
     } else {
         random_convex(n, seed, aspect)
