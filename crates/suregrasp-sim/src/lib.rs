@@ -20,6 +20,8 @@
 //! | [`push`] | one push: placement, push length, settling, outcome |
 //! | [`squeeze`] | two fingers: which finger first, delay, clamping, what each finger touches |
 //! | [`validate`] | sampling moves across a diagram and comparing predicted with simulated outcomes |
+//! | [`mesh3d`] | 3-D parts from meshes: drops from random orientations, pushes at a height |
+//! | [`moves3d`] | a 3-D part's planned moves on its real body in a pose: grasp and tilt |
 //!
 //! This crate prints nothing and reads no files.
 //!
@@ -67,6 +69,7 @@
 //! ```
 
 pub mod mesh3d;
+pub mod moves3d;
 pub mod push;
 pub mod squeeze;
 pub mod validate;

@@ -40,6 +40,7 @@
 
 use rand::{Rng, SeedableRng};
 use rapier3d_f64::prelude::*;
+use suregrasp_mesh::hull::Hull;
 use suregrasp_mesh::{Analysis, MassProperties as MeshMass, Mesh, Pose};
 
 /// Settings of the drops.
@@ -136,24 +137,42 @@ pub fn rapier_mass(mp: &MeshMass, density: f64) -> MassProperties {
     )
 }
 
-/// The hull as a `convex_mesh` collider (body frame = mesh frame).
-fn hull_collider(a: &Analysis, restitution: f64) -> Option<ColliderBuilder> {
-    let pts: Vec<Vector> = a
-        .hull
+/// The hull's vertices mapped by `f` (a rigid motion) and its merged faces fanned into
+/// triangles, counter-clockwise seen from outside.
+pub(crate) fn hull_mesh(
+    hull: &Hull,
+    f: impl Fn([f64; 3]) -> [f64; 3],
+) -> (Vec<Vector>, Vec<[u32; 3]>) {
+    let pts: Vec<Vector> = hull
         .vertices
         .iter()
-        .map(|p| Vector::new(p[0], p[1], p[2]))
+        .map(|&p| {
+            let q = f(p);
+            Vector::new(q[0], q[1], q[2])
+        })
         .collect();
     let mut tris = Vec::new();
-    for f in &a.hull.faces {
-        for k in 1..f.polygon.len().saturating_sub(1) {
-            tris.push([f.polygon[0], f.polygon[k], f.polygon[k + 1]].map(|i| i as u32));
+    for face in &hull.faces {
+        let poly = &face.polygon;
+        for k in 1..poly.len().saturating_sub(1) {
+            tris.push([poly[0], poly[k], poly[k + 1]].map(|i| i as u32));
         }
     }
-    // rapier refuses some hulls as convex meshes (nearly collinear corners, as on the nut's
-    // subdivided flats); then it builds its own hull of the same points.
-    let builder = ColliderBuilder::convex_mesh(pts.clone(), &tris)
-        .or_else(|| ColliderBuilder::convex_hull(&pts))?;
+    (pts, tris)
+}
+
+/// The hull as a rapier shape: a `convex_mesh`, or, when rapier refuses the hull as one
+/// (nearly collinear corners, as on the nut's subdivided flats), rapier's own hull of the same
+/// points.
+pub(crate) fn hull_shape(pts: Vec<Vector>, tris: &[[u32; 3]]) -> Option<SharedShape> {
+    let fallback = pts.clone();
+    SharedShape::convex_mesh(pts, tris).or_else(|| SharedShape::convex_hull(&fallback))
+}
+
+/// The hull as a `convex_mesh` collider (body frame = mesh frame).
+fn hull_collider(a: &Analysis, restitution: f64) -> Option<ColliderBuilder> {
+    let (pts, tris) = hull_mesh(&a.hull, |p| p);
+    let builder = ColliderBuilder::new(hull_shape(pts, &tris)?);
     Some(
         builder
             .density(0.0)

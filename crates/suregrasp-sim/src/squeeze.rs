@@ -66,10 +66,10 @@
 //! ```
 
 use crate::push::{sim_part, Settling};
-use crate::world::{FingerSpec, Pose2, Scene, SimPart};
+use crate::world::{Body, FingerSpec, PartState, Pose2, Scene, SimPart};
 use crate::{
-    End, Friction, Motion, MoveResult, Settings, SimError, Snapshot, SqueezeTrajectory, Touch,
-    Trajectory,
+    End, Friction, Motion, Move, MoveResult, Settings, SimError, Snapshot, SqueezeTrajectory,
+    Touch, Trajectory,
 };
 use suregrasp_core::numeric::{cw_angle, norm180, norm360};
 use suregrasp_core::part::Part;
@@ -86,6 +86,33 @@ pub fn simulate_squeeze(
     friction: Friction,
     settings: &Settings,
 ) -> Result<MoveResult, SimError> {
+    let (sp, scale) = sim_part(part, settings);
+    let mv = Move {
+        motion,
+        phi,
+        delta,
+        delay,
+    };
+    squeeze_body(part, &sp, scale, Body::Prism, &mv, friction, settings).map(|(r, _)| r)
+}
+
+/// [`simulate_squeeze`] on a given body: `sp` is `part` in the body frame, metres (`scale`
+/// metres per part unit), `body` its rigid body. Also returns the part's state at the end.
+pub(crate) fn squeeze_body(
+    part: &Part,
+    sp: &SimPart,
+    scale: f64,
+    body: Body<'_>,
+    mv: &Move,
+    friction: Friction,
+    settings: &Settings,
+) -> Result<(MoveResult, PartState), SimError> {
+    let Move {
+        motion,
+        phi,
+        delta,
+        delay,
+    } = *mv;
     if !(phi.is_finite() && delta.is_finite() && delta > 0.0 && delta < 180.0) {
         return Err(SimError::BadMove(format!(
             "a squeeze needs a finite phi and 0 < delta < 180, got phi {phi}, delta {delta}"
@@ -123,7 +150,6 @@ pub fn simulate_squeeze(
             (Some(usize::from(motion == Motion::Offset2)), d / 1000.0)
         }
     };
-    let (sp, scale) = sim_part(part, settings);
     let e1 = [
         sp.vertices[1][0] - sp.vertices[0][0],
         sp.vertices[1][1] - sp.vertices[0][1],
@@ -170,8 +196,9 @@ pub fn simulate_squeeze(
         Some(f) => vec![f],
     };
     let initial: Vec<FingerSpec> = present.iter().map(|&i| specs[i]).collect();
-    let mut scene = Scene::new(
-        &sp,
+    let mut scene = Scene::with_body(
+        sp,
+        body,
         pose,
         &initial,
         friction.finger_mu,
@@ -180,7 +207,7 @@ pub fn simulate_squeeze(
     );
     let mut run = Run {
         part,
-        sp: &sp,
+        sp,
         settings,
         scale,
         index: [None, None],
@@ -338,7 +365,8 @@ pub fn simulate_squeeze(
             run.snapshot(&scene);
         }
     }
-    Ok(run.finish(&scene, outcome_push_only))
+    let end = scene.part_state();
+    Ok((run.finish(&scene, outcome_push_only), end))
 }
 
 /// What one step showed.

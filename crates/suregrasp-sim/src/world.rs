@@ -11,13 +11,19 @@
 //! coefficient and table-part contacts the table's), density-free colliders with the mass
 //! properties given explicitly (centre of mass above the COF), and the part's yaw inertia
 //! inflated.
+//!
+//! The part's rigid body is the planar harness's prism ([`Body::Prism`]) or a 3-D body, the
+//! convex hull of a mesh resting in one of its stable poses ([`Body::Hull`], [`HullBody`]); the
+//! motions and their reading ([`crate::squeeze`]) see only the outline ([`SimPart`]), which for
+//! a 3-D body is the pose's planar outline, so they run unchanged on either.
 
 use crate::Settings;
 use rapier3d_f64::prelude::*;
 
 /// A finger: a long, thin box whose contact face is a vertical plane, moving at constant
-/// velocity. It spans the height band `Settings::finger_band` of the part and never touches
-/// the table.
+/// velocity. It spans the scene's height band (a prism's `Settings::finger_band`, a 3-D
+/// body's [`HullBody::finger_z`]). A band from the table up is allowed: rapier computes no
+/// contacts between a kinematic and a fixed body, so the finger never touches the table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FingerSpec {
     /// Direction `d` of the finger's contact face (unit vector, table frame). The part lies to
@@ -117,6 +123,29 @@ fn second_moments(pts: &[[f64; 2]], o: [f64; 2]) -> (f64, f64, f64) {
     (a / 2.0, ix / 12.0, iy / 12.0)
 }
 
+/// The part's rigid body in a [`Scene`].
+#[derive(Clone, Copy, Debug)]
+pub enum Body<'a> {
+    /// The planar harness's: the outline extruded to [`Settings::height_m`], its mass
+    /// properties from [`mass_properties`], fingers over [`Settings::finger_band`] of its height.
+    Prism,
+    /// A 3-D body given whole.
+    Hull(&'a HullBody),
+}
+
+/// A 3-D part resting in a pose: its shape, mass properties and the fingers' heights, all in
+/// the body frame, which is the pose's table frame (metres, z up, the resting face on `z = 0`),
+/// so that at the start the body's frame is the [`SimPart`]'s polygon frame.
+#[derive(Clone, Debug)]
+pub struct HullBody {
+    /// The convex shape (rapier's).
+    pub shape: SharedShape,
+    /// Mass, centre of mass and inertia (body frame).
+    pub mass: MassProperties,
+    /// Bottom and top of the fingers' height band above the table, metres.
+    pub finger_z: [f64; 2],
+}
+
 /// The world with its handles.
 pub struct Scene {
     world: PhysicsWorld,
@@ -130,9 +159,32 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// Build the world: the part at `pose` resting on the table, the fingers at rest.
+    /// Build the world: the part (the prism of its outline) at `pose` resting on the table, the
+    /// fingers at rest.
     pub fn new(
         part: &SimPart,
+        pose: Pose2,
+        fingers: &[FingerSpec],
+        finger_mu: f64,
+        table_mu: f64,
+        settings: &Settings,
+    ) -> Scene {
+        Scene::with_body(
+            part,
+            Body::Prism,
+            pose,
+            fingers,
+            finger_mu,
+            table_mu,
+            settings,
+        )
+    }
+
+    /// Build the world with the part's rigid body `body` (its outline `part` in the body frame),
+    /// at `pose` resting on the table, the fingers at rest.
+    pub fn with_body(
+        part: &SimPart,
+        body: Body<'_>,
         pose: Pose2,
         fingers: &[FingerSpec],
         finger_mu: f64,
@@ -160,15 +212,26 @@ impl Scene {
                 .restitution(0.0),
         );
 
-        // The part: a prism of the polygon, height h, bottom on the table.
-        let h = settings.height_m;
-        let pts: Vec<Vector> = part
-            .vertices
-            .iter()
-            .flat_map(|p| [Vector::new(p[0], p[1], 0.0), Vector::new(p[0], p[1], h)])
-            .collect();
-        let collider = ColliderBuilder::convex_hull(&pts)
-            .expect("a convex polygon with area makes a prism")
+        let (collider, mass, finger_z) = match body {
+            Body::Prism => {
+                // The part: a prism of the polygon, height h, bottom on the table.
+                let h = settings.height_m;
+                let pts: Vec<Vector> = part
+                    .vertices
+                    .iter()
+                    .flat_map(|p| [Vector::new(p[0], p[1], 0.0), Vector::new(p[0], p[1], h)])
+                    .collect();
+                let collider = ColliderBuilder::convex_hull(&pts)
+                    .expect("a convex polygon with area makes a prism");
+                (
+                    collider,
+                    mass_properties(part, settings),
+                    [settings.finger_band[0] * h, settings.finger_band[1] * h],
+                )
+            }
+            Body::Hull(b) => (ColliderBuilder::new(b.shape.clone()), b.mass, b.finger_z),
+        };
+        let collider = collider
             .density(0.0)
             .friction(settings.part_friction)
             .friction_combine_rule(CoefficientCombineRule::Min)
@@ -177,7 +240,7 @@ impl Scene {
             .translation(Vector::new(pose.x, pose.y, 0.0))
             .rotation(Vector::new(0.0, 0.0, pose.yaw))
             .can_sleep(false)
-            .additional_mass_properties(mass_properties(part, settings));
+            .additional_mass_properties(mass);
         let (part_handle, _) = world.insert(body, collider);
 
         let mut scene = Scene {
@@ -186,7 +249,7 @@ impl Scene {
             fingers: Vec::new(),
             half_thickness: 0.5 * settings.finger_thickness_m,
             finger_mu,
-            finger_z: [settings.finger_band[0] * h, settings.finger_band[1] * h],
+            finger_z,
             started: false,
         };
         for f in fingers {
