@@ -49,6 +49,8 @@ const SCENARIOS: [Scenario; 2] = [
 /// One pose's plan and every candidate's run.
 struct PoseRuns {
     plan: PosePlan,
+    /// Why the pose's planar part could not be put on the 3-D body, if it could not.
+    refused: Option<String>,
     runs: Vec<CandidateCheck>,
 }
 
@@ -84,12 +86,13 @@ fn main() {
     let elapsed = t0.elapsed().as_secs_f64();
 
     println!(
-        "| mesh | pose (p, height) | recommended move | predicted grasp | in 3-D | max tilt | \
+        "| mesh | pose (p, height) | recommended move | predicted grasp | in 3-D | max tilt (deg) | \
          accepted: tipped, grasp as predicted | tip-rejected: tipped | raised band: accepted \
          tipped | raised band: tip-rejected tipped |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|");
     let mut refused = Vec::new();
+    let mut not_run = Vec::new();
     for (name, per) in &results {
         let (full, raised) = (&per[0], &per[1]);
         for (k, pr) in full.iter().enumerate() {
@@ -124,7 +127,10 @@ fn main() {
             let acc: Vec<&CandidateCheck> = pr.runs.iter().filter(|c| c.tip_safe).collect();
             let rej: Vec<&CandidateCheck> = pr.runs.iter().filter(|c| !c.tip_safe).collect();
             let tipped = |v: &[&CandidateCheck]| v.iter().filter(|c| c.run.tipped).count();
-            let acc_cell = if acc.is_empty() {
+            let acc_cell = if let Some(e) = &pr.refused {
+                not_run.push(format!("{name} pose {}, whole height: {e}", k + 1));
+                "not run: the hull is not the part in the band".to_string()
+            } else if acc.is_empty() {
                 "-".to_string()
             } else {
                 format!(
@@ -148,6 +154,15 @@ fn main() {
                     refused.push(format!("{name} pose {}: {e}", k + 1));
                     ("no planar part".into(), String::new())
                 }
+                Some(PoseRuns {
+                    refused: Some(e), ..
+                }) => {
+                    not_run.push(format!("{name} pose {}, raised band: {e}", k + 1));
+                    (
+                        "not run: the hull is not the part in the band".into(),
+                        String::new(),
+                    )
+                }
                 Some(rp) => {
                     let a: Vec<&CandidateCheck> = rp.runs.iter().filter(|c| c.tip_safe).collect();
                     let r: Vec<&CandidateCheck> = rp.runs.iter().filter(|c| !c.tip_safe).collect();
@@ -167,6 +182,10 @@ fn main() {
     }
     println!("\nposes with no planar part in the raised band:");
     for r in &refused {
+        println!("  {r}");
+    }
+    println!("\nposes not run on the 3-D body:");
+    for r in &not_run {
         println!("  {r}");
     }
     for (sc, label) in SCENARIOS.iter().zip([0, 1]) {
@@ -248,11 +267,12 @@ fn run_mesh(name: &str, mesh: &Mesh, sc: &Scenario, s: &Settings3d, jobs: usize)
         uncertainty: Uncertainty::exact(MU),
         table_mu_max: sc.table_mu,
         avoid: vec![],
+        cof_radius_mm: 0.0,
     };
     let plans = plan_poses(name, mesh, mp.centre_of_mass, &req).expect("plans");
-    let posed: Vec<Option<PosedPart>> = plans
+    let posed: Vec<Result<PosedPart, String>> = plans
         .iter()
-        .map(|p| PosedPart::from_plan(&a.hull, &mp, p, s).ok())
+        .map(|p| PosedPart::from_plan(&a.hull, &mp, p, s).map_err(|e| e.to_string()))
         .collect();
     let jobs_list: Vec<(usize, usize)> = plans
         .iter()
@@ -275,7 +295,7 @@ fn run_mesh(name: &str, mesh: &Mesh, sc: &Scenario, s: &Settings3d, jobs: usize)
                 let Some(&(k, i)) = jobs_list.get(j) else {
                     break;
                 };
-                let (Some(pp), Ok(r)) = (&posed[k], &plans[k].result) else {
+                let (Ok(pp), Ok(r)) = (&posed[k], &plans[k].result) else {
                     continue;
                 };
                 let c = check_candidate(pp, r, i, friction).expect("a plan's move runs");
@@ -292,7 +312,12 @@ fn run_mesh(name: &str, mesh: &Mesh, sc: &Scenario, s: &Settings3d, jobs: usize)
     }
     plans
         .into_iter()
+        .zip(posed)
         .zip(runs)
-        .map(|(plan, runs)| PoseRuns { plan, runs })
+        .map(|((plan, posed), runs)| PoseRuns {
+            refused: posed.err().filter(|_| plan.result.is_ok()),
+            plan,
+            runs,
+        })
         .collect()
 }

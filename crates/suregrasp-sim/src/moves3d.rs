@@ -12,6 +12,14 @@
 //! in millimetres there), and the planar harness's motions and reading ([`crate::squeeze`]) run
 //! on it unchanged: they see only the outline and the body's planar pose.
 //!
+//! The fingers are vertical plates, so over the whole height they meet the hull exactly where
+//! they meet the part (both project to the part's convex outline). Over a partial band they
+//! meet the hull's slice, which for a non-convex part can reach past the part's slice (the
+//! shipped T part standing up, fingers above 9 mm: its stem, but the hull's faces bridging
+//! the T's inner corners, 2 to 15 mm further out). [`PosedPart::new`] measures the difference
+//! (the two slices' support functions) and refuses such a pose rather than simulate a
+//! different part; a convex decomposition would be the way to run it.
+//!
 //! **The fingers** are vertical kinematic plates spanning the pose's finger band
 //! ([`suregrasp_mesh::outline::PlanarOutline::band`], by default the table to the part's top),
 //! with the finger friction `mu` and the table friction given per move.
@@ -40,7 +48,7 @@
 //! tilt inertia x10, see "Modelling choices" in the crate docs), with two changes for a real
 //! part. The numbers below are from `examples/moves3d_table.rs` (its `--yaw`, `--tilt` and
 //! `--fixed-speed` options) over every candidate of the four shipped meshes: 136 accepted
-//! candidates with the fingers over the whole height (table friction 0.5), and 220
+//! candidates with the fingers over the whole height (table friction 0.5), and 184
 //! tip-rejected ones with the fingers raised (table friction 1.0).
 //!
 //! * **Inertia.** The factors multiply the diagonal entries of the real body's tensor in the
@@ -52,8 +60,8 @@
 //!   candidates reached their grasp (2 tipped); with the factors, 134. A tilt inertia ten
 //!   times too large slows tipping but does not decide whether a push tips the part (the
 //!   condition is a balance of moments, free of inertia): with natural tilt inertia (yaw still
-//!   x100) 146 of the 220 raised-band rejections tipped, against 143 with x10, and 131 of the
-//!   136 accepted candidates reached their grasp.
+//!   x100) 122 of the 184 raised-band rejections tipped, as with x10 (118 at natural inertia
+//!   throughout), and 131 of the 136 accepted candidates reached their grasp.
 //! * **Speeds** ([`Settings::finger_speed`], [`Settings::squeeze_speed`]) are scaled by
 //!   `sqrt(d / size_m)`, `d` the part's real diameter and `size_m` the planar harness's 10 cm,
 //!   so the Froude number `v^2 / (g d)` is the planar harness's. Whether a push is
@@ -70,8 +78,8 @@
 //! tipped, in either setting. With the fingers over the whole height the check is very
 //! conservative: it takes the push at the band's top, where a plate covering the whole side
 //! pushes at the contact's middle, and only 2 of 222 rejected candidates tipped. With the
-//! fingers raised to the top tenth of the lowest pose, 143 of 220 rejections tipped (142 of
-//! the 174 that push with one finger first; squeezes rarely do, their pushes cancel). Of the
+//! fingers raised to the top tenth of the lowest pose, 122 of 184 rejections tipped (122 of
+//! the 146 that push with one finger first, none of the 38 squeezes: their pushes cancel). Of the
 //! accepted candidates, 134 of 136 (whole height) and 75 of 80 (raised) reached their grasp:
 //! the wedge's two misses are fragile in friction (the planar harness misses them too), the
 //! raised misses are the hex nut's pushes with a band only 0.8 mm high at its top edge, which
@@ -90,7 +98,7 @@
 //! let (v, t) = shapes::wedge();
 //! let wedge = Mesh::new(v, t).unwrap();
 //! let mp = mass_properties(&wedge);
-//! let req = PoseRequest { band: None, uncertainty: Uncertainty::exact(0.3), table_mu_max: 0.5, avoid: vec![] };
+//! let req = PoseRequest { band: None, uncertainty: Uncertainty::exact(0.3), table_mu_max: 0.5, avoid: vec![], cof_radius_mm: 0.0 };
 //! let plans = plan_poses("wedge", &wedge, mp.centre_of_mass, &req).unwrap();
 //! let hull = analyse(&wedge, mp.centre_of_mass).unwrap().hull;
 //! let s = Settings3d::default();
@@ -192,8 +200,10 @@ impl PosedPart {
     /// # Errors
     ///
     /// [`SimError::BadMove`] when the part's centre of friction is not at the centre of mass's
-    /// projection (the part is not this pose's), the band is empty or above the part, or rapier
-    /// takes the hull as no convex shape.
+    /// projection (the part is not this pose's), the band is empty or above the part, the
+    /// hull's slice in the band is not the part's outline (a non-convex part with a partial
+    /// band: the fingers would meet hull faces bridging its concavities), or rapier takes the
+    /// hull as no convex shape.
     pub fn new(
         hull: &Hull,
         mp: &MeshMass,
@@ -226,6 +236,24 @@ impl PosedPart {
                 pose.top * 1e3
             ));
         }
+        // The fingers meet the hull's slice in the band; the plan is for the part's slice.
+        let sim_outline: Vec<[f64; 2]> = part
+            .vertices()
+            .iter()
+            .map(|p| [p[0] * PART_UNIT_M, p[1] * PART_UNIT_M])
+            .collect();
+        let slice = hull_slice(hull, pose, (lo, hi));
+        let off = support_distance(&sim_outline, &slice);
+        if off > 1e-6 * d_mm * PART_UNIT_M {
+            return bad(format!(
+                "the hull's slice in the finger band {:.3}..{:.3} mm reaches {:.3} mm past the \
+                 part's outline (a non-convex part, a partial band): the 3-D body would not be \
+                 the planned part",
+                lo * 1e3,
+                hi * 1e3,
+                off * 1e3
+            ));
+        }
         let (pts, tris) = hull_mesh(hull, |p| pose.apply(p));
         let Some(shape) = hull_shape(pts, &tris) else {
             return bad("rapier takes the hull as no convex shape".into());
@@ -241,11 +269,7 @@ impl PosedPart {
             s.density,
         );
         let sim = SimPart {
-            vertices: part
-                .vertices()
-                .iter()
-                .map(|p| [p[0] * PART_UNIT_M, p[1] * PART_UNIT_M])
-                .collect(),
+            vertices: sim_outline,
             cof: [cof[0] * PART_UNIT_M, cof[1] * PART_UNIT_M],
         };
         let size = diameter(&sim.vertices);
@@ -348,6 +372,52 @@ impl PosedPart {
             result,
         })
     }
+}
+
+/// The hull's slice between the heights `band` in `pose`, projected onto the table (metres): its
+/// vertices in the band and the points where its edges cross the band's ends, whose convex hull
+/// it is.
+fn hull_slice(hull: &Hull, pose: &Pose, band: (f64, f64)) -> Vec<[f64; 2]> {
+    let v: Vec<[f64; 3]> = hull.vertices.iter().map(|&q| pose.apply(q)).collect();
+    let mut pts: Vec<[f64; 2]> = v
+        .iter()
+        .filter(|q| (band.0..=band.1).contains(&q[2]))
+        .map(|q| [q[0], q[1]])
+        .collect();
+    for f in &hull.faces {
+        let n = f.polygon.len();
+        for k in 0..n {
+            let (a, b) = (v[f.polygon[k]], v[f.polygon[(k + 1) % n]]);
+            for z in [band.0, band.1] {
+                if (a[2] - z) * (b[2] - z) < 0.0 {
+                    let t = (z - a[2]) / (b[2] - a[2]);
+                    pts.push([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+                }
+            }
+        }
+    }
+    pts
+}
+
+/// The largest difference of the support functions of the convex hulls of `a` and `b` (their
+/// Hausdorff distance), over every edge normal of `a` (a convex polygon, counter-clockwise)
+/// and 1440 directions: how much further a plate at some orientation meets one than the other.
+fn support_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let h = |pts: &[[f64; 2]], (s, c): (f64, f64)| {
+        pts.iter()
+            .map(|p| c * p[0] + s * p[1])
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let n = a.len();
+    let normals = (0..n).map(|k| {
+        let (p, q) = (a[k], a[(k + 1) % n]);
+        (q[1] - p[1]).atan2(q[0] - p[0]) - std::f64::consts::FRAC_PI_2
+    });
+    let sampled = (0..1440).map(|k| f64::from(k) * std::f64::consts::TAU / 1440.0);
+    normals
+        .chain(sampled)
+        .map(|t| (h(a, t.sin_cos()) - h(b, t.sin_cos())).abs())
+        .fold(0.0, f64::max)
 }
 
 /// The inertia tensor `I` (mesh frame) in the pose's frame, `R I R^T`, with the harness's
@@ -646,6 +716,29 @@ mod tests {
             // Resting on the table, its top at the pose's height.
             assert!(aabb.mins[2].abs() < 1e-9 && (aabb.maxs[2] - pose.top).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn support_distance_is_how_much_further_a_plate_meets_one_set() {
+        let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        // The same square as a cloud with interior and edge points: no difference.
+        let cloud = [
+            [0.5, 0.5],
+            [1.0, 1.0],
+            [0.0, 0.0],
+            [1.0, 0.0],
+            [0.0, 1.0],
+            [0.5, 0.0],
+        ];
+        assert!(support_distance(&sq, &cloud) < 1e-15);
+        // Stretched to 2 along x: a plate facing +x meets it 1 further.
+        let long = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]];
+        assert!((support_distance(&sq, &long) - 1.0).abs() < 1e-12);
+        // A corner cut off (the T part's case the other way round): the cut's depth along the
+        // corner's diagonal, found between the sampled directions by the edge normals.
+        let cut = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 1.0]];
+        let d = support_distance(&cut, &sq);
+        assert!((d - 0.25 * std::f64::consts::SQRT_2).abs() < 1e-12, "{d}");
     }
 
     #[test]

@@ -3,10 +3,10 @@
 //! For every pose of every shipped mesh (mu 0.3): with the fingers over the pose's whole
 //! height and the table at the check's bound (0.5), no candidate the check accepts tips, every
 //! pose's recommended move gives its predicted grasp, and an accepted candidate that misses its
-//! grasp is one whose guarantee does not survive a small friction uncertainty. With the fingers
-//! raised (from 90% of the lowest pose's height up) and a grippy table (1.0), rejected
-//! candidates tip and accepted ones still do not. `examples/moves3d_table.rs` runs every
-//! candidate and prints the README's table.
+//! grasp is one whose guarantee does not survive a small friction uncertainty (and that the
+//! planar harness misses too). With the fingers raised (from 90% of the lowest pose's height
+//! up) and a grippy table (1.0), rejected candidates tip and accepted ones still do not.
+//! `examples/moves3d_table.rs` runs every candidate and prints the README's table.
 
 use suregrasp_core::analysis::{Analysis, Spec};
 use suregrasp_core::diagram::{Label, Move as DiagramMove};
@@ -57,6 +57,7 @@ fn planned(name: &str, table_mu_max: f64, raised: bool) -> Planned {
         uncertainty: Uncertainty::exact(MU),
         table_mu_max,
         avoid: vec![],
+        cof_radius_mm: 0.0,
     };
     let plans = plan_poses(name, &mesh, mp.centre_of_mass, &req).unwrap();
     Planned {
@@ -80,7 +81,10 @@ fn run(
     let mut out = Vec::new();
     for plan in &p.plans {
         let Ok(r) = &plan.result else { continue };
-        let posed = PosedPart::from_plan(&p.hull, &p.mp, plan, &s).unwrap();
+        // (Refused where the hull is not the part in the band: see the last test.)
+        let Ok(posed) = PosedPart::from_plan(&p.hull, &p.mp, plan, &s) else {
+            continue;
+        };
         for i in 0..r.tipping.len() {
             if pick(plan, i) {
                 let c = check_candidate(&posed, r, i, friction).unwrap();
@@ -306,6 +310,7 @@ fn a_prism_on_its_base_grasps_as_the_planar_harness() {
         uncertainty: Uncertainty::exact(0.25),
         table_mu_max: 0.5,
         avoid: vec![],
+        cof_radius_mm: 0.0,
     };
     let plans = plan_poses("triangle", &mesh, mp.centre_of_mass, &req).unwrap();
     let base = plans.iter().find(|p| p.pose.normal[2] < -0.99).unwrap();
@@ -347,11 +352,11 @@ fn a_prism_on_its_base_grasps_as_the_planar_harness() {
     }
 }
 
-/// Every candidate of every shipped mesh in both settings (658 moves, about a minute on 2
+/// Every candidate of every shipped mesh in both settings (622 moves, about a minute on 2
 /// cores; `examples/moves3d_table.rs` prints them): accepted candidates never tip and almost
 /// all reach their grasp; with the fingers raised most one-finger-first rejections tip.
 /// Measured (README, "3-D parts"): whole height 0 of 136 accepted tipped, 134 as predicted;
-/// raised 0 of 80 tipped, 75 as predicted, 142 of 174 one-finger-first rejections tipped.
+/// raised 0 of 80 tipped, 75 as predicted, 122 of 146 one-finger-first rejections tipped.
 #[test]
 #[ignore = "a sweep of every candidate: cargo test --release -p suregrasp-sim --test moves3d -- --ignored"]
 fn every_candidate_of_every_shipped_mesh() {
@@ -379,4 +384,33 @@ fn every_candidate_of_every_shipped_mesh() {
             assert!(pushed_tipped * 2 > pushed, "{pushed_tipped} of {pushed}");
         }
     }
+}
+
+#[test]
+fn a_hull_whose_slice_in_the_band_is_not_the_part_is_refused() {
+    // The 3-D body is the mesh's hull, and the fingers meet its slice in the band; the plan is
+    // for the part's slice. Over the whole height they are the same (both project to the
+    // part's hull), and in the raised band too except on the T part standing up (poses 3-5:
+    // above 9 mm the real part is the stem, or the stem and part of the bar, but the hull's
+    // faces from the bar's ends to the stem's top reach 2-15 mm further out).
+    let mut refused = Vec::new();
+    for name in ["bracket.stl", "hex-nut.stl", "wedge.stl", "t-part.obj"] {
+        for (table_mu, raised) in [(0.5, false), (1.0, true)] {
+            let p = planned(name, table_mu, raised);
+            for plan in p.plans.iter().filter(|pl| pl.result.is_ok()) {
+                if let Err(e) = PosedPart::from_plan(&p.hull, &p.mp, plan, &Settings3d::default()) {
+                    assert!(e.to_string().contains("hull's slice"), "{e}");
+                    refused.push((name, raised, plan.index));
+                }
+            }
+        }
+    }
+    assert_eq!(
+        refused,
+        [
+            ("t-part.obj", true, 3),
+            ("t-part.obj", true, 4),
+            ("t-part.obj", true, 5)
+        ]
+    );
 }
