@@ -673,6 +673,37 @@ async fn browse(c: &Client) {
                 )
                 .margin_deg
     );
+    // A move the bound leaves unguaranteed: the hover gives the query's own reason.
+    let (hx, hy) = client_point(c, 45.0, 272.0).await;
+    let mouse = MouseActions::new("mouse".into()).then(PointerAction::MoveTo {
+        duration: None,
+        x: hx.round(),
+        y: hy.round(),
+    });
+    c.perform_actions(mouse).await.unwrap();
+    wait_until(
+        c,
+        "the unguaranteed hover",
+        "return document.getElementById('hover-info').textContent.includes('not guaranteed');",
+    )
+    .await;
+    let hover = text_of(c, "#hover-info").await;
+    let at: Vec<f64> = hover["push at δ ".len()..]
+        .split(['°', 'φ', ',', ':'])
+        .filter_map(|t| t.trim().parse().ok())
+        .take(2)
+        .collect();
+    let hq = guaranteed.query(
+        Motion::Push,
+        Move {
+            delta: at[0],
+            phi: at[1],
+        },
+    );
+    assert!(!hq.guaranteed, "{hq:?}");
+    if let Some(why) = &hq.why {
+        assert!(hover.contains(&why.sentence), "{hover} vs {}", why.sentence);
+    }
     screenshot(c, "04-slider-ori").await;
 
     // 5. A ranking row marks its move (and switches to its diagram).

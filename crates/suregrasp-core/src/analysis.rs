@@ -177,7 +177,11 @@ impl Analysis {
 
     /// Every diagram, in the order of [`DiagramKind::ALL`].
     pub fn diagrams(&self) -> Vec<Diagram> {
-        DiagramKind::ALL.iter().map(|&k| self.diagram(k)).collect()
+        crate::uncertainty::all_guaranteed_from(
+            &self.part,
+            &self.spec.uncertainty,
+            &self.ingredients,
+        )
     }
 
     /// The same part without uncertainty, at the middle of the friction interval, avoiding the
@@ -202,8 +206,32 @@ impl Analysis {
         crate::plan::plan_of(self)
     }
 
-    /// What the move `mv` of `motion` does under the spec ([`crate::report::query`]).
+    /// What the move `mv` of `motion` does under the spec ([`crate::report::query`]); when
+    /// it is not guaranteed, why ([`crate::explain::explain`]) and the nearest guaranteed move
+    /// of each grasp ([`crate::explain::nearest`]).
     pub fn query(&self, motion: Motion, mv: Move) -> QueryReport {
-        crate::report::query(&self.part, &self.diagram(motion.diagram_kind()), motion, mv)
+        let mut q =
+            crate::report::query(&self.part, &self.diagram(motion.diagram_kind()), motion, mv);
+        self.explain_into(&mut q, motion, mv);
+        q
+    }
+
+    /// Fill `q` (an answer for `mv` of `motion` from this analysis's diagram, e.g. by
+    /// [`crate::report::query`]) with why and the nearest guaranteed moves when it is not
+    /// guaranteed: what [`Analysis::query`] returns.
+    pub fn explain_into(&self, q: &mut QueryReport, motion: Motion, mv: Move) {
+        if !q.guaranteed {
+            q.why = crate::explain::explain(self, motion, mv)
+                .map(|w| crate::report::WhyReport::new(&self.part, &w));
+            q.nearest_guaranteed = crate::explain::nearest(self, motion, mv)
+                .iter()
+                .map(|n| crate::report::NearestReport::new(&self.part, n))
+                .collect();
+        }
+    }
+
+    /// The rotations of the part onto itself that keep the spec ([`crate::symmetry`]).
+    pub fn symmetry(&self) -> crate::symmetry::Symmetry {
+        crate::symmetry::Symmetry::of(&self.part, &self.spec)
     }
 }

@@ -357,8 +357,10 @@ fn query(c: &Computed, r: &MoveRequest) -> Result<Value> {
     };
     let answer = match motion_of(kind) {
         Some(m) => {
-            let report =
-                suregrasp_core::report::query(c.analysis.part(), d, m, Move { delta, phi });
+            let mv = Move { delta, phi };
+            // `Analysis::query`'s answer, on the diagram already computed.
+            let mut report = suregrasp_core::report::query(c.analysis.part(), d, m, mv);
+            c.analysis.explain_into(&mut report, m, mv);
             let line = crate::documents::query_line(&c.analysis, report, r.phi)?;
             serde_json::from_str::<Value>(&line)?
         }

@@ -240,6 +240,10 @@ async function pin(mv, run) {
   }
 }
 
+function escapeHtml(t) {
+  return String(t).replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
+}
+
 function feature(f) {
   if (!f) return "?";
   if (f.edge !== undefined) return "e" + f.edge;
@@ -258,8 +262,13 @@ function describe(a) {
   }
   const q = a.query;
   if (!q.guaranteed) {
-    return head + ": <span class=\"no\">not guaranteed</span>"
-      + (a.label ? " (region " + a.label + " is not a grasp)" : ": on a boundary, or where no outcome holds for every case");
+    // The query's own explanation, when it gives one, and its nearest guaranteed moves.
+    const why = q.why && q.why.sentence ? ": " + escapeHtml(q.why.sentence)
+      : (a.label ? " (region " + a.label + " is not a grasp)" : ": on a boundary, or where no outcome holds for every case");
+    const near = (q.nearest_guaranteed || []).slice(0, 4).map((n) =>
+      escapeHtml(n.name) + " at δ " + fmt(n.delta) + "°, φ " + fmt(n.phi) + "° (" + fmt(n.distance_deg) + "° away)");
+    return head + ": <span class=\"no\">not guaranteed</span>" + why
+      + (near.length ? "<br>nearest guaranteed: " + near.join("; ") : "");
   }
   let what;
   if (q.rolls) {
