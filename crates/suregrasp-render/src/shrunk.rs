@@ -13,12 +13,14 @@ use svg::node::element::{Circle, Group, Path, Rectangle, Title};
 use suregrasp_core::diagram::Diagram;
 use suregrasp_core::part::Part;
 
-use crate::squeezing::Palette;
-use crate::style::{edge_colour, num};
-use crate::{
-    boundaries, compose, drawn_boundaries, part_name, polygon_d, regions, screen, text, Options,
-    Overlay,
-};
+use crate::draw::{polygon_d, text};
+use crate::figure::{compose, Options, Overlay};
+use crate::frame::screen;
+use crate::names::part_name;
+use crate::palette::{edge_colour, Palette};
+use crate::regions::{boundaries, drawn_boundaries, regions};
+use crate::simplify;
+use crate::style::num;
 
 /// Opacity of the nominal diagram under the guaranteed one.
 const NOMINAL_OPACITY: f64 = 0.38;
@@ -103,7 +105,7 @@ pub fn guaranteed_svg_with(
         .add(regions(part, nominal, &palette))
         .add(boundaries(
             &drawn_boundaries(nominal, &palette),
-            part.len() > crate::simplify::HUGE,
+            part.len() > simplify::HUGE,
         ));
     let over = chosen.map(|(c, half)| chosen_marker(c, half));
     let caption = caption.to_string();

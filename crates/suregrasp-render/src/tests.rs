@@ -1,8 +1,25 @@
 //! Structural tests of the rendered SVG: facts about the drawing that a wrong renderer would
 //! get wrong (counts, classes, positions), not a byte-exact snapshot.
 
-use super::*;
-use crate::style::edge_colour;
+use std::collections::HashSet;
+
+use suregrasp_core::contact_pairs::Feature;
+use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label};
+use suregrasp_core::part::Part;
+
+use crate::frame::{
+    screen, x_of, y_of, HEIGHT, PANEL_Y, PLOT_H, PLOT_W, SCALE, SQ_AXIS_ROOM, SQ_PANEL_X,
+    SQ_PART_H, WIDTH, X0, Y0,
+};
+use crate::names::label_name;
+use crate::palette::edge_colour;
+use crate::sketches;
+use crate::style::{
+    self, num, text_width, AXIS_TITLE_SIZE, FONT_FAMILY, REGION_LABEL_SIZE, TICK_SIZE,
+};
+use crate::{
+    diagram_svg, diagram_svg_with, guaranteed_svg_with, guaranteed_svg_with_caption, Options,
+};
 use suregrasp_core::push::push_stability;
 use svg::node::element::path::{Command, Data};
 use svg::parser::Event;
@@ -412,7 +429,7 @@ fn triangle_squeeze_grasp_has_two_labelled_grasps_and_their_sketches() {
             "(V3,e1)" => 1,
             other => panic!("{other}"),
         };
-        assert_eq!(r.attrs["fill"], style::edge_colour(k).fill);
+        assert_eq!(r.attrs["fill"], edge_colour(k).fill);
     }
     assert!(with_class(&els, "empty-note").is_empty());
 
@@ -464,7 +481,7 @@ fn triangle_squeeze_grasp_has_two_labelled_grasps_and_their_sketches() {
         let (c1, c2) = (contact("1"), contact("2"));
         // The contacts touch their fingers: plane #1's top, plane #2's bottom.
         let top1 = attr(f1, "y");
-        let bottom2 = attr(f2, "y") + squeezing::FINGER_W;
+        let bottom2 = attr(f2, "y") + sketches::FINGER_W;
         let near = |a: f64, b: f64| (a - b).abs() < 0.02;
         let (edge, vertex, edge_y, vertex_y) = if label == "(e1,V3)" {
             (c1, c2, top1, bottom2)
@@ -479,7 +496,7 @@ fn triangle_squeeze_grasp_has_two_labelled_grasps_and_their_sketches() {
         assert!(near(attr(vertex, "cy"), vertex_y));
         // The sketch is the grasp's colour.
         let k = if label == "(e1,V3)" { 0 } else { 1 };
-        assert_eq!(edge.attrs["stroke"], style::edge_colour(k).stroke);
+        assert_eq!(edge.attrs["stroke"], edge_colour(k).stroke);
         // The part in the grasp: V3 (0-based 2) lies right of V1 in the (e1,V3) sketch
         // (plane direction e1) and left of it in the (V3,e1) one (turned by 180).
         let part = kids
@@ -669,7 +686,7 @@ fn triangle_seek_avoidance_hatches_the_avoidance_regions() {
             "(V3,e1)" => 1,
             other => panic!("{other}"),
         };
-        assert_eq!(r.attrs["fill"], style::edge_colour(k).light);
+        assert_eq!(r.attrs["fill"], edge_colour(k).light);
     }
     // Dashed seek lines at 0 (and 360) and 180.
     let seeks: Vec<f32> = with_class(&els, "boundary seek")
@@ -695,7 +712,7 @@ fn a_grasp_has_one_colour_in_every_diagram_of_the_part() {
         let els = elements(&diagram_svg(&tri, &d));
         let pale = d.kind == DiagramKind::SeekAvoidance;
         for (label, k) in [(E1V3, 0), (V3E1, 1)] {
-            let c = style::edge_colour(k);
+            let c = edge_colour(k);
             let name = label_name(label);
             let fills: HashSet<&str> = with_class(&els, "region")
                 .iter()

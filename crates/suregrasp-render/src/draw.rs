@@ -1,0 +1,85 @@
+//! SVG primitives shared by every drawing: text elements, path data for polygons, polylines
+//! and segments, and small vector helpers. Coordinates are written rounded to 1/100 px
+//! ([`num`](crate::style::num)).
+//!
+//! # Example
+//!
+//! ```ignore
+//! // (crate-private)
+//! let mut d = String::new();
+//! polygon_d(&mut d, &[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]);
+//! assert_eq!(d, "M0 0L1 0L0 1Z");
+//! ```
+
+use std::fmt::Write as _;
+
+use svg::node::element::Text;
+
+use crate::style::num;
+
+pub(crate) fn text(x: f64, y: f64, content: &str, size: f64, anchor: &str) -> Text {
+    Text::new(content)
+        .set("x", num(x))
+        .set("y", num(y))
+        .set("font-size", num(size))
+        .set("text-anchor", anchor)
+}
+
+/// Text centred (both ways) on `c`.
+pub(crate) fn centred_text(c: [f64; 2], content: &str, size: f64) -> Text {
+    // The optical centre of lower-case and digit glyphs sits about 0.35 em above the baseline.
+    text(c[0], c[1] + 0.35 * size, content, size, "middle")
+}
+
+pub(crate) fn polygon_d(d: &mut String, pts: &[[f64; 2]]) {
+    for (i, p) in pts.iter().enumerate() {
+        let _ = write!(
+            d,
+            "{}{} {}",
+            if i == 0 { "M" } else { "L" },
+            num(p[0]),
+            num(p[1])
+        );
+    }
+    d.push('Z');
+}
+
+/// An open polyline.
+pub(crate) fn polyline_d(d: &mut String, pts: &[[f64; 2]]) {
+    for (i, p) in pts.iter().enumerate() {
+        let _ = write!(
+            d,
+            "{}{} {}",
+            if i == 0 { "M" } else { "L" },
+            num(p[0]),
+            num(p[1])
+        );
+    }
+}
+
+pub(crate) fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
+    let _ = write!(
+        d,
+        "M{} {}L{} {}",
+        num(a[0]),
+        num(a[1]),
+        num(b[0]),
+        num(b[1])
+    );
+}
+
+/// Centre for a `w` x `h` label pushed out from anchor `p` along unit direction `u` so that its
+/// box starts `r` px away.
+pub(crate) fn pushed_out(p: [f64; 2], u: [f64; 2], r: f64, w: f64, h: f64) -> [f64; 2] {
+    let extent = u[0].abs() * w / 2.0 + u[1].abs() * h / 2.0;
+    [p[0] + u[0] * (r + extent), p[1] + u[1] * (r + extent)]
+}
+
+pub(crate) fn unit(v: [f64; 2]) -> [f64; 2] {
+    let l = v[0].hypot(v[1]);
+    if l > 0.0 {
+        [v[0] / l, v[1] / l]
+    } else {
+        [0.0, -1.0]
+    }
+}

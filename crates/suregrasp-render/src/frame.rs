@@ -1,0 +1,50 @@
+//! The geometry of a diagram figure: where the plot, its margins and the side panel lie, and
+//! the map from diagram coordinates `(delta, phi)` (degrees) to SVG pixels.
+//!
+//! Both axes have the same scale ([`SCALE`] px per degree), so the paper's 45-degree
+//! boundaries look like 45 degrees; `phi` grows upwards, so `phi = 360` is the top of the
+//! plot ([`Y0`]) and `delta = 0` its left side ([`X0`]).
+//!
+//! # Example
+//!
+//! ```ignore
+//! // (crate-private)
+//! assert_eq!(screen([0.0, 360.0]), [X0, Y0]);
+//! assert_eq!(screen([180.0, 0.0]), [X0 + PLOT_W, Y0 + PLOT_H]);
+//! ```
+
+/// Pixels per degree, on both axes.
+pub(crate) const SCALE: f64 = 1.6;
+/// Left edge of the diagram's plot area.
+pub(crate) const X0: f64 = 104.0;
+/// Top of the plot area (phi = 360); room above for the title and, on squeezing diagrams, the
+/// delta2 axis.
+pub(crate) const Y0: f64 = 72.0;
+pub(crate) const PLOT_W: f64 = 180.0 * SCALE;
+pub(crate) const PLOT_H: f64 = 360.0 * SCALE;
+/// The part panel, right of the diagram.
+pub(crate) const PANEL_X: f64 = X0 + PLOT_W + 64.0;
+pub(crate) const PANEL_Y: f64 = Y0;
+pub(crate) const PANEL_W: f64 = 340.0;
+pub(crate) const PANEL_H: f64 = 330.0;
+pub(crate) const WIDTH: f64 = PANEL_X + PANEL_W + 16.0;
+pub(crate) const HEIGHT: f64 = Y0 + PLOT_H + 58.0;
+/// Squeezing diagrams: the extra room right of the frame for the phi2 numbers (the `e_k`
+/// labels move out past them), the panel moved right by as much, and the part box's height
+/// (the final-configuration sketches go below it).
+pub(crate) const SQ_AXIS_ROOM: f64 = 44.0;
+pub(crate) const SQ_PANEL_X: f64 = PANEL_X + SQ_AXIS_ROOM;
+pub(crate) const SQ_WIDTH: f64 = SQ_PANEL_X + PANEL_W + 16.0;
+pub(crate) const SQ_PART_H: f64 = 240.0;
+
+pub(crate) fn x_of(delta: f64) -> f64 {
+    X0 + delta * SCALE
+}
+
+pub(crate) fn y_of(phi: f64) -> f64 {
+    Y0 + PLOT_H - phi * SCALE
+}
+
+pub(crate) fn screen(p: [f64; 2]) -> [f64; 2] {
+    [x_of(p[0]), y_of(p[1])]
+}

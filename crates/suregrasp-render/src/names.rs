@@ -1,0 +1,50 @@
+//! The names drawn for regions and features: the paper's 1-based labels (`e2`, `V3`,
+//! `(e1,V3)`, `wedged (V1,V2)`, `rolls`) and input indices. The one place that reads the
+//! core's label types for text, so a change there is met here.
+//!
+//! # Example
+//!
+//! ```ignore
+//! // (crate-private)
+//! assert_eq!(label_name(Label::Edge { edge: 1 }), "e2");
+//! ```
+
+use suregrasp_core::contact_pairs::Feature;
+use suregrasp_core::diagram::Label;
+use suregrasp_core::part::Part;
+
+/// The part's name, or `part` when it has none.
+pub(crate) fn part_name(part: &Part) -> &str {
+    if part.name().is_empty() {
+        "part"
+    } else {
+        part.name()
+    }
+}
+
+pub(crate) fn label_name(label: Label) -> String {
+    match label {
+        Label::Edge { edge } => format!("e{}", Part::edge_label(edge)),
+        Label::Rolls => "rolls".to_string(),
+        Label::Grasp { plane1, plane2 } => {
+            format!("({},{})", feature_name(plane1), feature_name(plane2))
+        }
+        Label::Wedged { plane1, plane2 } => {
+            format!("wedged ({},{})", feature_name(plane1), feature_name(plane2))
+        }
+    }
+}
+
+/// `e1`, `V3`: the paper's 1-based names.
+pub(crate) fn feature_name(f: Feature) -> String {
+    match f {
+        Feature::Edge(k) => format!("e{}", Part::edge_label(k)),
+        Feature::Vertex(i) => format!("V{}", i + 1),
+    }
+}
+
+/// `e2 (input 1-2)`: an edge's paper name and its ends' input indices, as the CLI prints it.
+pub(crate) fn edge_with_input(part: &Part, k: usize) -> String {
+    let [i, j] = part.edge_input(k);
+    format!("e{} (input {i}-{j})", Part::edge_label(k))
+}
