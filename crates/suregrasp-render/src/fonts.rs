@@ -19,9 +19,7 @@
 
 use std::sync::OnceLock;
 
-use skrifa::instance::{LocationRef, Size};
-use skrifa::metrics::GlyphMetrics;
-use skrifa::{charmap::Charmap, FontRef, MetadataProvider};
+use ttf_parser::Face;
 
 /// DejaVu Sans (Book), version 2.37.
 pub const REGULAR: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
@@ -46,27 +44,9 @@ pub enum Weight {
     Bold,
 }
 
-struct Face {
-    charmap: Charmap<'static>,
-    metrics: GlyphMetrics<'static>,
-    units_per_em: f32,
-}
-
-fn face(bytes: &'static [u8]) -> Option<Face> {
-    let font = FontRef::new(bytes).ok()?;
-    let units_per_em = font
-        .metrics(Size::unscaled(), LocationRef::default())
-        .units_per_em as f32;
-    Some(Face {
-        charmap: font.charmap(),
-        metrics: font.glyph_metrics(Size::unscaled(), LocationRef::default()),
-        units_per_em: units_per_em.max(1.0),
-    })
-}
-
-fn faces() -> &'static [Option<Face>; 2] {
-    static FACES: OnceLock<[Option<Face>; 2]> = OnceLock::new();
-    FACES.get_or_init(|| [face(REGULAR), face(BOLD)])
+fn faces() -> &'static [Option<Face<'static>>; 2] {
+    static FACES: OnceLock<[Option<Face<'static>>; 2]> = OnceLock::new();
+    FACES.get_or_init(|| [Face::parse(REGULAR, 0).ok(), Face::parse(BOLD, 0).ok()])
 }
 
 /// Advance width of `text` at `size` px in the embedded font (the sum of the glyph advances;
@@ -80,13 +60,13 @@ pub fn text_width(text: &str, size: f64, weight: Weight) -> f64 {
     let Some(f) = face else {
         return text.chars().count() as f64 * size;
     };
+    let per_em = f64::from(f.units_per_em().max(1));
     let em: f64 = text
         .chars()
         .map(|c| {
-            f.charmap
-                .map(c)
-                .and_then(|g| f.metrics.advance_width(g))
-                .map_or(1.0, |a| f64::from(a / f.units_per_em))
+            f.glyph_index(c)
+                .and_then(|g| f.glyph_hor_advance(g))
+                .map_or(1.0, |a| f64::from(a) / per_em)
         })
         .sum();
     em * size
