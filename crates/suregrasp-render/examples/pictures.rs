@@ -78,5 +78,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("{stem}.svg/.png: {} regions", d.regions.len());
         }
     }
+    // A non-convex part: an L bracket, drawn with its outline (the hull dashed over the notch).
+    let l = [
+        [0.0, 0.0],
+        [10.0, 0.0],
+        [10.0, 3.0],
+        [3.0, 3.0],
+        [3.0, 8.0],
+        [0.0, 8.0],
+    ];
+    let (part, _) = Part::new("bracket", &l, None, 0.3)?;
+    let opts = suregrasp_render::DrawOptions {
+        input_outline: Some(&l),
+        ..Default::default()
+    };
+    for d in [push_stability(&part), grasp::squeeze_grasp(&part)] {
+        let svg = suregrasp_render::diagram_svg_with(&part, &d, opts);
+        let stem = format!("{dir}/bracket-{}", d.kind.name());
+        std::fs::write(format!("{stem}.svg"), &svg)?;
+        std::fs::write(
+            format!("{stem}.png"),
+            suregrasp_render::svg_to_png(&svg, 1.0)?,
+        )?;
+        println!("{stem}.svg/.png: {} regions", d.regions.len());
+    }
     Ok(())
 }

@@ -15,7 +15,9 @@ use std::fmt::Write as _;
 
 use svg::node::element::Text;
 
-use crate::style::num;
+use crate::fonts::{ASCENT_EM, DESCENT_EM};
+use crate::layout::Box2;
+use crate::style::{bold_width, num, text_width};
 
 pub(crate) fn text(x: f64, y: f64, content: &str, size: f64, anchor: &str) -> Text {
     Text::new(content)
@@ -29,6 +31,34 @@ pub(crate) fn text(x: f64, y: f64, content: &str, size: f64, anchor: &str) -> Te
 pub(crate) fn centred_text(c: [f64; 2], content: &str, size: f64) -> Text {
     // The optical centre of lower-case and digit glyphs sits about 0.35 em above the baseline.
     text(c[0], c[1] + 0.35 * size, content, size, "middle")
+}
+
+/// A text whose glyph box ([`text_box`]) is centred on `c` (for labels placed as boxes).
+pub(crate) fn boxed_text(c: [f64; 2], content: &str, size: f64) -> Text {
+    text(
+        c[0],
+        c[1] + 0.5 * (ASCENT_EM - DESCENT_EM) * size,
+        content,
+        size,
+        "middle",
+    )
+}
+
+/// The box a text's glyphs take: its advance width in the embedded font, from
+/// [`ASCENT_EM`] above the baseline `y` to [`DESCENT_EM`] below, placed by its anchor
+/// (`start`, `middle` or `end`).
+pub(crate) fn text_box(x: f64, y: f64, content: &str, size: f64, anchor: &str, bold: bool) -> Box2 {
+    let w = if bold {
+        bold_width(content, size)
+    } else {
+        text_width(content, size)
+    };
+    let x0 = match anchor {
+        "middle" => x - w / 2.0,
+        "end" => x - w,
+        _ => x,
+    };
+    [x0, y - ASCENT_EM * size, x0 + w, y + DESCENT_EM * size]
 }
 
 pub(crate) fn polygon_d(d: &mut String, pts: &[[f64; 2]]) {
@@ -66,13 +96,6 @@ pub(crate) fn segment_d(d: &mut String, a: [f64; 2], b: [f64; 2]) {
         num(b[0]),
         num(b[1])
     );
-}
-
-/// Centre for a `w` x `h` label pushed out from anchor `p` along unit direction `u` so that its
-/// box starts `r` px away.
-pub(crate) fn pushed_out(p: [f64; 2], u: [f64; 2], r: f64, w: f64, h: f64) -> [f64; 2] {
-    let extent = u[0].abs() * w / 2.0 + u[1].abs() * h / 2.0;
-    [p[0] + u[0] * (r + extent), p[1] + u[1] * (r + extent)]
 }
 
 pub(crate) fn unit(v: [f64; 2]) -> [f64; 2] {

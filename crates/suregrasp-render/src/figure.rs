@@ -24,12 +24,12 @@ use suregrasp_core::part::Part;
 use crate::axes::{axes, plane2_axes};
 use crate::draw::text;
 use crate::frame::{
-    HEIGHT, PANEL_H, PANEL_W, PANEL_X, PANEL_Y, PLOT_H, PLOT_W, SQ_PANEL_X, SQ_PART_H, SQ_WIDTH,
-    WIDTH, X0, Y0,
+    x_of, HEIGHT, PANEL_H, PANEL_W, PANEL_X, PANEL_Y, PLOT_H, PLOT_W, SQ_PANEL_X, SQ_PART_H, X0, Y0,
 };
-use crate::labels::{empty_note, margin_labels, region_labels};
+use crate::labels::{empty_note, margin_labels, plan_region_labels};
 use crate::legend::{push_legend, squeezing_legend, untouchable_legend};
-use crate::names::part_name;
+use crate::names::{part_name, visible};
+use crate::outline::Outline;
 use crate::palette::Palette;
 use crate::part_panel::part_panel;
 use crate::regions::{boundaries, drawn_boundaries, edge_lines, regions};
@@ -41,11 +41,16 @@ use crate::style::{self, num, FONT_FAMILY, MAX_LABELLED_FEATURES, SMALL_SIZE, TI
 /// (delta 0-180 across, phi 0-360 up) with the part drawn beside it; squeezing diagrams also
 /// get plane #2's axes and a sketch of every grasp's final configuration.
 pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
-    diagram_svg_with(part, diagram, &Options::default())
+    diagram_svg_with(part, diagram, DrawOptions::default())
 }
 
-/// What a drawing marks besides the diagram itself. The default marks nothing and draws
-/// exactly what [`diagram_svg`] and [`guaranteed_svg`] draw.
+/// The untouchable edges to mark, the options of today's callers; a drawing takes
+/// [`DrawOptions`], which adds the user's outline, and converts these into it (`&Options`
+/// works wherever `&DrawOptions` does). The default marks nothing and draws exactly what
+/// [`diagram_svg`] and [`guaranteed_svg`] draw.
+///
+/// (Two types rather than one field more here: a field more would break every
+/// `Options { avoid }` written today.)
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Options<'a> {
     /// Untouchable edges (Section VII, e.g. wet glue), 0-based as [`Part`] numbers them (`0`
@@ -57,7 +62,38 @@ pub struct Options<'a> {
     pub avoid: &'a [usize],
 }
 
-/// [`diagram_svg`] with the marks of `options`.
+/// What a drawing adds to the diagram itself: the marks of [`Options`] and the part's real
+/// outline. The default adds nothing.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DrawOptions<'a> {
+    /// Untouchable edges, as [`Options::avoid`].
+    pub avoid: &'a [usize],
+    /// The user's outline, as given to [`Part::new`] (either winding, input order). [`Part`]
+    /// keeps only the convex hull, so a non-convex part is drawn as its hull unless its outline
+    /// is given here: then the part drawing and the final-configuration sketches fill the
+    /// outline (class `input-outline`), draw the hull's edges dashed where they bridge a notch
+    /// (class `part-edge hull-only`) and name the vertices inside the hull by input index
+    /// (class `part-inner-label`). An outline that is not the part's (a hull vertex missing at
+    /// its input index) is ignored.
+    pub input_outline: Option<&'a [[f64; 2]]>,
+}
+
+impl<'a> From<&Options<'a>> for DrawOptions<'a> {
+    fn from(o: &Options<'a>) -> DrawOptions<'a> {
+        DrawOptions {
+            avoid: o.avoid,
+            input_outline: None,
+        }
+    }
+}
+
+impl<'a> From<&DrawOptions<'a>> for DrawOptions<'a> {
+    fn from(o: &DrawOptions<'a>) -> DrawOptions<'a> {
+        *o
+    }
+}
+
+/// [`diagram_svg`] with the marks of `options` (a `&DrawOptions`, or a `&Options`).
 ///
 /// # Example
 ///
@@ -72,12 +108,16 @@ pub struct Options<'a> {
 /// assert!(svg.contains("untouchable: e2 (input "));
 /// assert_eq!(diagram_svg_with(&tri, &d, &Options::default()), suregrasp_render::diagram_svg(&tri, &d));
 /// ```
-pub fn diagram_svg_with(part: &Part, diagram: &Diagram, options: &Options) -> String {
-    compose(part, diagram, None, options)
+pub fn diagram_svg_with<'a>(
+    part: &Part,
+    diagram: &Diagram,
+    options: impl Into<DrawOptions<'a>>,
+) -> String {
+    compose(part, diagram, None, &options.into())
 }
 
 /// The untouchable edges of `options` that `part` has, ascending, without repeats.
-pub(crate) fn untouchable(part: &Part, options: &Options) -> Vec<usize> {
+pub(crate) fn untouchable(part: &Part, options: &DrawOptions) -> Vec<usize> {
     let mut v: Vec<usize> = options
         .avoid
         .iter()
@@ -117,10 +157,11 @@ pub(crate) fn compose(
     part: &Part,
     diagram: &Diagram,
     overlay: Option<&Overlay>,
-    options: &Options,
+    options: &DrawOptions,
 ) -> String {
     let n = part.len();
     let avoid = untouchable(part, options);
+    let outline = Outline::new(part, options.input_outline);
     let labelled = n <= MAX_LABELLED_FEATURES;
     let squeezing = diagram.kind != DiagramKind::PushStability;
     let palette = Palette::new(part, squeezing);
@@ -144,11 +185,25 @@ pub(crate) fn compose(
     plot = plot
         .add(regions(part, diagram, &palette))
         .add(edge_lines(part, squeezing))
-        .add(boundaries(&drawn, n > simplify::HUGE))
-        .add(region_labels(part, diagram, &drawn, &palette, squeezing));
+        .add(boundaries(&drawn, n > simplify::HUGE));
+    let labels = plan_region_labels(part, diagram, &drawn, &palette, squeezing);
+    plot = plot.add(labels.inside());
     if let Some(over) = overlay.and_then(|o| o.over.as_ref()) {
         plot = plot.add(over.clone());
     }
+    // The callout column right of the margin labels (and of plane #2's axis), the side panel
+    // moved right to make room for it.
+    let (base_x, column_x) = if squeezing {
+        (SQ_PANEL_X, SQ_PANEL_X)
+    } else {
+        (PANEL_X, x_of(180.0) + 40.0)
+    };
+    let panel_x = if labels.has_callouts() {
+        base_x.max(column_x + labels.column_width() + 16.0)
+    } else {
+        base_x
+    };
+    plot = plot.add(labels.leaders(column_x));
     plot = plot.add(axes(squeezing)).add(margin_labels(
         part,
         &palette.edges,
@@ -156,27 +211,26 @@ pub(crate) fn compose(
         labelled,
         squeezing,
     ));
-    let (width, mut height, mut side, legend_x, legend_bottom) = if squeezing {
+    let width = panel_x + PANEL_W + 16.0;
+    let (mut height, mut side, legend_x, legend_bottom) = if squeezing {
         plot = plot.add(plane2_axes());
-        if !diagram
-            .regions
-            .iter()
-            .any(|r| !r.region.polygons().is_empty())
-        {
+        if !diagram.regions.iter().any(visible) {
             plot = plot.add(empty_note(&drawn));
         }
-        let part_box = [SQ_PANEL_X, PANEL_Y, PANEL_W, SQ_PART_H];
+        let part_box = [panel_x, PANEL_Y, PANEL_W, SQ_PART_H];
         let (sketches, bottom) = sketches(
             part,
+            &outline,
             diagram,
             &palette,
             &avoid,
-            [SQ_PANEL_X, PANEL_Y + SQ_PART_H + 12.0, PANEL_W],
+            [panel_x, PANEL_Y + SQ_PART_H + 12.0, PANEL_W],
         );
-        let (legend, bottom) = squeezing_legend(diagram, SQ_PANEL_X, bottom + 26.0);
+        let (legend, bottom) = squeezing_legend(diagram, panel_x, bottom + 26.0);
         let side = Group::new()
             .add(part_panel(
                 part,
+                &outline,
                 &palette.edges,
                 &stable,
                 labelled,
@@ -185,20 +239,15 @@ pub(crate) fn compose(
             ))
             .add(sketches)
             .add(legend);
-        (
-            SQ_WIDTH,
-            HEIGHT.max(bottom + 16.0),
-            side,
-            SQ_PANEL_X,
-            bottom,
-        )
+        (HEIGHT.max(bottom + 16.0), side, panel_x, bottom)
     } else {
         let has_rolls = diagram.regions.iter().any(|r| r.label == Label::Rolls);
-        let part_box = [PANEL_X, PANEL_Y, PANEL_W, PANEL_H];
-        let (legend, bottom) = push_legend(has_rolls);
+        let part_box = [panel_x, PANEL_Y, PANEL_W, PANEL_H];
+        let (legend, bottom) = push_legend(has_rolls, panel_x + 10.0, PANEL_Y + PANEL_H + 28.0);
         let side = Group::new()
             .add(part_panel(
                 part,
+                &outline,
                 &palette.edges,
                 &stable,
                 labelled,
@@ -206,7 +255,7 @@ pub(crate) fn compose(
                 part_box,
             ))
             .add(legend);
-        (WIDTH, HEIGHT, side, PANEL_X, bottom)
+        (HEIGHT, side, panel_x, bottom)
     };
     let mut legend_bottom = legend_bottom;
     if !avoid.is_empty() {
@@ -227,7 +276,7 @@ pub(crate) fn compose(
         .set("viewBox", format!("0 0 {} {}", num(width), num(height)))
         .set("font-family", FONT_FAMILY)
         .add(Title::new(title.clone()))
-        .add(definitions())
+        .add(definitions(palette.count()))
         .add(
             Rectangle::new()
                 .set("width", "100%")
@@ -248,10 +297,13 @@ pub(crate) fn compose(
     } else {
         doc
     };
-    doc.add(plot).add(side).to_string()
+    doc.add(plot)
+        .add(labels.column(column_x))
+        .add(side)
+        .to_string()
 }
 
-fn definitions() -> Definitions {
+fn definitions(colours: usize) -> Definitions {
     let hatch = Pattern::new()
         .set("id", "sg-rolls-hatch")
         .set("patternUnits", "userSpaceOnUse")
@@ -302,5 +354,9 @@ fn definitions() -> Definitions {
             .set("width", num(PLOT_W))
             .set("height", num(PLOT_H)),
     );
-    Definitions::new().add(hatch).add(avoid).add(clip)
+    let mut defs = Definitions::new().add(hatch).add(avoid).add(clip);
+    for p in crate::palette::patterns(colours) {
+        defs = defs.add(p);
+    }
+    defs
 }

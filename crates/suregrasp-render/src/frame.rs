@@ -27,6 +27,8 @@ pub(crate) const PANEL_X: f64 = X0 + PLOT_W + 64.0;
 pub(crate) const PANEL_Y: f64 = Y0;
 pub(crate) const PANEL_W: f64 = 340.0;
 pub(crate) const PANEL_H: f64 = 330.0;
+/// The figure's width without a callout column.
+#[cfg(test)]
 pub(crate) const WIDTH: f64 = PANEL_X + PANEL_W + 16.0;
 pub(crate) const HEIGHT: f64 = Y0 + PLOT_H + 58.0;
 /// Squeezing diagrams: the extra room right of the frame for the phi2 numbers (the `e_k`
@@ -34,7 +36,6 @@ pub(crate) const HEIGHT: f64 = Y0 + PLOT_H + 58.0;
 /// (the final-configuration sketches go below it).
 pub(crate) const SQ_AXIS_ROOM: f64 = 44.0;
 pub(crate) const SQ_PANEL_X: f64 = PANEL_X + SQ_AXIS_ROOM;
-pub(crate) const SQ_WIDTH: f64 = SQ_PANEL_X + PANEL_W + 16.0;
 pub(crate) const SQ_PART_H: f64 = 240.0;
 
 pub(crate) fn x_of(delta: f64) -> f64 {

@@ -54,11 +54,15 @@ pub fn spread(desired: &[f64], gap: f64, lo: f64, hi: f64) -> Option<Vec<f64>> {
 /// with its fit: the max-norm clearance to the outline and to the `obstacles` (segments drawn
 /// across the polygon, such as an edge's own convergent line) in units of the label's half
 /// size, so the label box lies inside the polygon and clear of the obstacles exactly when the
-/// fit is at least 1.
+/// fit is at least 1. `None` only for a polygon of fewer than three vertices or no extent.
 ///
-/// Candidates are centres of the vertical chords through the polygon at several abscissae per
-/// slab between consecutive vertex abscissae (the polygons are unions of vertical-sided
-/// trapezoids, so the widest chords lie there).
+/// The search is the "pole of inaccessibility" branch and bound (as in Mapbox's polylabel) in
+/// the max norm, in coordinates where the label is a unit square: the clearance is 1-Lipschitz
+/// there, so a square cell of half-size `s` can hold no point better than its centre's fit plus
+/// `s`; cells are split until none can beat the best by more than [`PRECISION`] (or
+/// [`MAX_CELLS`] were looked at). Hand-written rather than taken from the `polylabel` crate,
+/// which measures Euclidean distance to the outline only: here the label is a box, and drawn
+/// lines inside the polygon count too.
 pub fn label_spot(
     poly: &[[f64; 2]],
     obstacles: &[([f64; 2], [f64; 2])],
@@ -66,97 +70,320 @@ pub fn label_spot(
     h: f64,
 ) -> Option<([f64; 2], f64)> {
     let n = poly.len();
-    if n < 3 {
+    if n < 3 || !(w > 0.0 && h > 0.0) {
         return None;
     }
     let (sx, sy) = (2.0 / w, 2.0 / h);
     let scaled = |p: [f64; 2]| [p[0] * sx, p[1] * sy];
-    // Every segment that limits the label, scaled so the label is a unit square.
-    let mut segs: Vec<([f64; 2], [f64; 2])> = (0..n)
-        .map(|i| (scaled(poly[i]), scaled(poly[(i + 1) % n])))
-        .collect();
+    let ring: Vec<[f64; 2]> = poly.iter().map(|&p| scaled(p)).collect();
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-    for p in poly {
+    for p in &ring {
         x0 = x0.min(p[0]);
         y0 = y0.min(p[1]);
         x1 = x1.max(p[0]);
         y1 = y1.max(p[1]);
     }
-    if x1 - x0 < w || y1 - y0 < h {
-        return None; // the label cannot fit at all
+    if !(x1 > x0 && y1 > y0) {
+        return None;
     }
-    let near: Vec<([f64; 2], [f64; 2])> = obstacles
-        .iter()
-        .filter(|(a, b)| {
-            a[0].max(b[0]) >= x0
-                && a[0].min(b[0]) <= x1
-                && a[1].max(b[1]) >= y0
-                && a[1].min(b[1]) <= y1
-        })
-        .copied()
-        .collect();
-    segs.extend(near.iter().map(|&(a, b)| (scaled(a), scaled(b))));
-    let mut xs: Vec<f64> = poly.iter().map(|p| p[0]).collect();
-    xs.sort_by(f64::total_cmp);
-    xs.dedup_by(|a, b| (*a - *b).abs() < 1e-6);
-    let mut best: Option<([f64; 2], f64)> = None;
-    for win in xs.windows(2) {
-        let (a, b) = (win[0], win[1]);
-        for t in [0.5, 0.25, 0.75, 0.1, 0.9] {
-            let x = a + t * (b - a);
-            // Crossings of the vertical line x with the outline.
-            let mut ys: Vec<f64> = Vec::new();
-            for i in 0..n {
-                let (p, q) = (poly[i], poly[(i + 1) % n]);
-                if (p[0] <= x) != (q[0] <= x) {
-                    ys.push(p[1] + (x - p[0]) / (q[0] - p[0]) * (q[1] - p[1]));
-                }
-            }
-            ys.sort_by(f64::total_cmp);
-            // Where the obstacles cross the line: candidates are the centres of the chords
-            // and of their pieces between obstacles.
-            let mut cuts: Vec<f64> = near
+    let mut segs: Vec<([f64; 2], [f64; 2])> =
+        (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect();
+    let outline = segs.len();
+    segs.extend(
+        obstacles
+            .iter()
+            .map(|&(a, b)| (scaled(a), scaled(b)))
+            .filter(|(a, b)| {
+                a[0].max(b[0]) >= x0
+                    && a[0].min(b[0]) <= x1
+                    && a[1].max(b[1]) >= y0
+                    && a[1].min(b[1]) <= y1
+            }),
+    );
+    // Signed clearance: inside, the distance to the nearest outline or obstacle segment;
+    // outside, minus the distance to the outline.
+    let fit = |c: [f64; 2]| -> f64 {
+        let d_out = segs[..outline]
+            .iter()
+            .map(|&(a, b)| linf_to_segment(c, a, b))
+            .fold(f64::INFINITY, f64::min);
+        if inside(&ring, c) {
+            segs[outline..]
                 .iter()
-                .filter(|(p, q)| (p[0] <= x) != (q[0] <= x))
-                .map(|(p, q)| p[1] + (x - p[0]) / (q[0] - p[0]) * (q[1] - p[1]))
-                .collect();
-            cuts.sort_by(f64::total_cmp);
-            // (A piece shorter than the label cannot beat the best fit found so far once that
-            // is at least 1, so those are skipped: this keeps many-sided parts fast.)
-            let mut centres: Vec<(f64, f64)> = Vec::new();
-            for pair in ys.chunks_exact(2) {
-                let (lo, hi) = (pair[0], pair[1]);
-                centres.push((0.5 * (lo + hi), hi - lo));
-                let mut at = lo;
-                for &c in cuts.iter().filter(|&&c| c > lo && c < hi) {
-                    centres.push((0.5 * (at + c), c - at));
-                    at = c;
-                }
-                if at > lo {
-                    centres.push((0.5 * (at + hi), hi - at));
-                }
-            }
-            for (cy, height) in centres {
-                let bound = height / h; // the fit can be no better than this
-                if best.is_some_and(|(_, f)| bound <= f + 1e-9) {
-                    continue;
-                }
-                let c = [x, cy];
-                let cn = [c[0] * sx, c[1] * sy];
-                let mut fit = bound;
-                for &(a, b) in &segs {
-                    fit = fit.min(linf_to_segment(cn, a, b));
-                    if best.is_some_and(|(_, f)| fit <= f + 1e-9) {
-                        break;
-                    }
-                }
-                if best.is_none_or(|(_, f)| fit > f + 1e-9) {
-                    best = Some((c, fit));
-                }
+                .map(|&(a, b)| linf_to_segment(c, a, b))
+                .fold(d_out, f64::min)
+        } else {
+            -d_out
+        }
+    };
+    // Initial cells: squares covering the bounding box, at most about 256 of them.
+    let (bw, bh) = (x1 - x0, y1 - y0);
+    let mut size = bw.min(bh);
+    while (bw / size).ceil() * (bh / size).ceil() > 256.0 {
+        size *= 2.0;
+    }
+    let half = size / 2.0;
+    let mut heap: std::collections::BinaryHeap<Cell> = std::collections::BinaryHeap::new();
+    let mut best = {
+        // Seed: the centroid (often a good spot), else the bounding box's centre.
+        let c = centroid(&ring).unwrap_or([0.5 * (x0 + x1), 0.5 * (y0 + y1)]);
+        (c, fit(c))
+    };
+    let mut x = x0;
+    while x < x1 {
+        let mut y = y0;
+        while y < y1 {
+            let c = [x + half, y + half];
+            heap.push(Cell::new(c, half, fit(c)));
+            y += size;
+        }
+        x += size;
+    }
+    let mut looked = 0;
+    while let Some(cell) = heap.pop() {
+        if cell.fit > best.1 {
+            best = (cell.c, cell.fit);
+        }
+        if cell.bound - best.1 <= PRECISION || looked >= MAX_CELLS {
+            continue;
+        }
+        let h2 = cell.half / 2.0;
+        for (dx, dy) in [(-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0)] {
+            let c = [cell.c[0] + dx * h2, cell.c[1] + dy * h2];
+            heap.push(Cell::new(c, h2, fit(c)));
+            looked += 1;
+        }
+    }
+    let (c, f) = best;
+    Some(([c[0] / sx, c[1] / sy], f))
+}
+
+/// How close to the best possible fit [`label_spot`] gets (in label half-sizes).
+pub const PRECISION: f64 = 0.02;
+/// The most cells [`label_spot`] looks at for one label.
+pub const MAX_CELLS: usize = 4000;
+
+/// A cell of the search: centre, half-size, fit at the centre and the best fit it may hold.
+struct Cell {
+    c: [f64; 2],
+    half: f64,
+    fit: f64,
+    bound: f64,
+}
+
+impl Cell {
+    fn new(c: [f64; 2], half: f64, fit: f64) -> Cell {
+        Cell {
+            c,
+            half,
+            fit,
+            bound: fit + half,
+        }
+    }
+}
+
+impl PartialEq for Cell {
+    fn eq(&self, o: &Cell) -> bool {
+        self.bound.total_cmp(&o.bound).is_eq()
+    }
+}
+impl Eq for Cell {}
+impl PartialOrd for Cell {
+    fn partial_cmp(&self, o: &Cell) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Cell {
+    fn cmp(&self, o: &Cell) -> std::cmp::Ordering {
+        self.bound.total_cmp(&o.bound)
+    }
+}
+
+/// Whether `p` lies inside the polygon `ring` (even-odd rule).
+pub fn inside(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let n = ring.len();
+    let mut c = false;
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            if p[0] < x {
+                c = !c;
             }
         }
     }
-    best
+    c
+}
+
+/// Area centroid of a polygon, if it has area.
+fn centroid(ring: &[[f64; 2]]) -> Option<[f64; 2]> {
+    let n = ring.len();
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        let (p, q) = (ring[i], ring[(i + 1) % n]);
+        let c = p[0] * q[1] - q[0] * p[1];
+        a += c;
+        cx += (p[0] + q[0]) * c;
+        cy += (p[1] + q[1]) * c;
+    }
+    (a.abs() > 1e-12).then(|| [cx / (3.0 * a), cy / (3.0 * a)])
+}
+
+/// An axis-aligned box `[x0, y0, x1, y1]` (screen coordinates).
+pub type Box2 = [f64; 4];
+
+/// Whether two boxes overlap (touching edges do not).
+pub fn overlaps(a: Box2, b: Box2) -> bool {
+    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
+}
+
+/// Whether the segment `p q` meets the box `b` (Liang-Barsky clipping).
+pub fn segment_meets_box(p: [f64; 2], q: [f64; 2], b: Box2) -> bool {
+    let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (den, num) in [
+        (-dx, p[0] - b[0]),
+        (dx, b[2] - p[0]),
+        (-dy, p[1] - b[1]),
+        (dy, b[3] - p[1]),
+    ] {
+        if den == 0.0 {
+            if num < 0.0 {
+                return false;
+            }
+        } else {
+            let t = num / den;
+            if den < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+            if t0 > t1 {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// A greedy label placer: each label takes the first of its candidate positions (nearest its
+/// anchor in its preferred direction first, then turning away from it and moving out) whose
+/// box stays inside `bounds`, overlaps no box placed before and no blocked box, meets no
+/// drawn segment and does not lie on a filled polygon. Labels placed first win, so callers
+/// place the most important first. Hand-written (a few dozen labels around one polygon need
+/// no general map-labelling solver); it never moves a placed label.
+pub struct Placer {
+    bounds: Box2,
+    boxes: Vec<Box2>,
+    segments: Vec<([f64; 2], [f64; 2])>,
+    filled: Vec<Vec<[f64; 2]>>,
+}
+
+/// Margin kept between two labels' boxes, px.
+const LABEL_CLEARANCE: f64 = 1.0;
+
+impl Placer {
+    /// A placer over `bounds`, avoiding `segments` and the insides of `filled`.
+    pub fn new(
+        bounds: Box2,
+        segments: Vec<([f64; 2], [f64; 2])>,
+        filled: Vec<Vec<[f64; 2]>>,
+    ) -> Placer {
+        Placer {
+            bounds,
+            boxes: Vec::new(),
+            segments,
+            filled,
+        }
+    }
+
+    /// Keep labels off `b` (a mark, or a text placed by other means).
+    pub fn block(&mut self, b: Box2) {
+        self.boxes.push(b);
+    }
+
+    /// Whether a label box may go at `b` (`on_part`: it may lie on the filled polygons).
+    fn free_of(&self, b: Box2, on_part: bool) -> bool {
+        let c = LABEL_CLEARANCE;
+        let grown = [b[0] - c, b[1] - c, b[2] + c, b[3] + c];
+        b[0] >= self.bounds[0]
+            && b[1] >= self.bounds[1]
+            && b[2] <= self.bounds[2]
+            && b[3] <= self.bounds[3]
+            && !self.boxes.iter().any(|&o| overlaps(o, grown))
+            && !self
+                .segments
+                .iter()
+                .any(|&(p, q)| segment_meets_box(p, q, b))
+            && (on_part
+                || !self.filled.iter().any(|poly| {
+                    let mid = [0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])];
+                    [mid, [b[0], b[1]], [b[2], b[1]], [b[2], b[3]], [b[0], b[3]]]
+                        .iter()
+                        .any(|&p| inside(poly, p))
+                }))
+    }
+
+    /// [`Placer::place`] for a label that may lie on the filled polygons (such as the COF's,
+    /// inside the part).
+    pub fn place_on_part(
+        &mut self,
+        anchor: [f64; 2],
+        dir: [f64; 2],
+        gap: f64,
+        w: f64,
+        h: f64,
+    ) -> Option<[f64; 2]> {
+        self.search(anchor, dir, gap, w, h, true)
+    }
+
+    /// Place a `w` x `h` label near `anchor`, preferably in the unit direction `dir` with its
+    /// box `gap` px from the anchor; returns the box's centre, or `None` (and places nothing)
+    /// when no candidate is free.
+    pub fn place(
+        &mut self,
+        anchor: [f64; 2],
+        dir: [f64; 2],
+        gap: f64,
+        w: f64,
+        h: f64,
+    ) -> Option<[f64; 2]> {
+        self.search(anchor, dir, gap, w, h, false)
+    }
+
+    fn search(
+        &mut self,
+        anchor: [f64; 2],
+        dir: [f64; 2],
+        gap: f64,
+        w: f64,
+        h: f64,
+        on_part: bool,
+    ) -> Option<[f64; 2]> {
+        const TURNS: [f64; 13] = [
+            0.0, 25.0, -25.0, 50.0, -50.0, 80.0, -80.0, 115.0, -115.0, 150.0, -150.0, 180.0, 0.0,
+        ];
+        for extra in [0.0, 5.0, 12.0, 22.0, 34.0, 48.0] {
+            for &t in &TURNS {
+                let (s, c) = t.to_radians().sin_cos();
+                let u = [c * dir[0] - s * dir[1], s * dir[0] + c * dir[1]];
+                let extent = u[0].abs() * w / 2.0 + u[1].abs() * h / 2.0;
+                let r = gap + extra + extent;
+                let centre = [anchor[0] + u[0] * r, anchor[1] + u[1] * r];
+                let b = [
+                    centre[0] - w / 2.0,
+                    centre[1] - h / 2.0,
+                    centre[0] + w / 2.0,
+                    centre[1] + h / 2.0,
+                ];
+                if self.free_of(b, on_part) {
+                    self.boxes.push(b);
+                    return Some(centre);
+                }
+            }
+        }
+        None
+    }
 }
 
 /// Signed area of a polygon (positive counter-clockwise in a y-up frame).
@@ -199,11 +426,61 @@ mod tests {
         let (c, fit) = label_spot(&l, &[], 20.0, 10.0).unwrap();
         assert!(c[0] > 10.0 && c[1] < 30.0, "{c:?}");
         assert!(fit >= 1.0);
-        assert!(label_spot(&l, &[], 200.0, 10.0).is_none());
+        assert!(label_spot(&l, &[], 200.0, 10.0).unwrap().1 < 1.0);
         assert!(label_spot(&l, &[], 95.0, 40.0).unwrap().1 < 1.0);
         // A line across the foot at mid-height pushes the label above or below it.
         let line = [([0.0, 15.0], [100.0, 15.0])];
         let (c, _) = label_spot(&l, &line, 20.0, 6.0).unwrap();
         assert!((c[1] - 15.0).abs() > 3.0, "{c:?}");
+    }
+
+    #[test]
+    fn boxes_and_segments() {
+        let b = [0.0, 0.0, 10.0, 5.0];
+        assert!(overlaps(b, [9.0, 4.0, 12.0, 8.0]));
+        assert!(!overlaps(b, [10.0, 0.0, 12.0, 8.0]));
+        assert!(segment_meets_box([-5.0, 2.0], [15.0, 2.0], b));
+        assert!(segment_meets_box([2.0, 2.0], [3.0, 3.0], b));
+        assert!(!segment_meets_box([-5.0, 6.0], [15.0, 6.0], b));
+        assert!(!segment_meets_box([11.0, -1.0], [20.0, 9.0], b));
+        assert!(segment_meets_box([-1.0, -1.0], [11.0, 6.0], b));
+    }
+
+    #[test]
+    fn the_placer_turns_away_from_taken_room() {
+        let square = vec![[40.0, 40.0], [60.0, 40.0], [60.0, 60.0], [40.0, 60.0]];
+        let segs: Vec<_> = (0..4).map(|i| (square[i], square[(i + 1) % 4])).collect();
+        let mut p = Placer::new([0.0, 0.0, 100.0, 100.0], segs, vec![square]);
+        let up = [0.0, -1.0];
+        let a = p.place([50.0, 40.0], up, 3.0, 20.0, 10.0).unwrap();
+        assert!(a[1] < 40.0 - 5.0 && (a[0] - 50.0).abs() < 1e-9, "{a:?}");
+        // The same spot is taken: the second label goes elsewhere, clear of the first.
+        let b = p.place([50.0, 40.0], up, 3.0, 20.0, 10.0).unwrap();
+        let boxes = |c: [f64; 2]| [c[0] - 10.0, c[1] - 5.0, c[0] + 10.0, c[1] + 5.0];
+        assert!(!overlaps(boxes(a), boxes(b)), "{a:?} {b:?}");
+        // Never on the square, never outside the bounds.
+        for _ in 0..20 {
+            if let Some(c) = p.place([50.0, 50.0], up, 2.0, 20.0, 10.0) {
+                let bx = boxes(c);
+                assert!(bx[0] >= 0.0 && bx[3] <= 100.0);
+                assert!(!overlaps(bx, [40.0, 40.0, 60.0, 60.0]), "{c:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn label_spot_is_near_the_optimum_in_a_triangle() {
+        // A right triangle with legs 72 x 72 (the octagon's push-grasp triangles): a box w x h
+        // fits exactly when w/72 + h/72 <= 1, with its corner on the hypotenuse.
+        let tri = [[0.0, 0.0], [72.0, 0.0], [0.0, 72.0]];
+        let (c, fit) = label_spot(&tri, &[], 48.0, 16.0).unwrap();
+        // Largest scaling k with k(48 + 16)/72 <= 1: fit = 72/64.
+        assert!((fit - 72.0 / 64.0).abs() < 2.0 * PRECISION, "{fit}");
+        assert!(inside(&tri, c));
+        assert!(label_spot(&tri, &[], 60.0, 20.0).unwrap().1 < 1.0);
+        // A sliver still gets a point inside it (an anchor for a leader line).
+        let sliver = [[0.0, 0.0], [300.0, 0.0], [300.0, 0.4], [0.0, 0.4]];
+        let (c, fit) = label_spot(&sliver, &[], 40.0, 12.0).unwrap();
+        assert!(fit > 0.0 && fit < 0.1 && inside(&sliver, c), "{c:?} {fit}");
     }
 }

@@ -14,7 +14,6 @@ use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
 use suregrasp_core::part::Part;
 
 use crate::draw::{segment_d, text};
-use crate::frame::{PANEL_H, PANEL_X, PANEL_Y};
 use crate::names::edge_with_input;
 use crate::palette::edge_colour;
 use crate::style::{self, num, EDGE_LINE_DOTS, SEEK_DASH};
@@ -65,9 +64,8 @@ pub(crate) fn untouchable_legend(part: &Part, avoid: &[usize], x: f64, top: f64)
 }
 
 /// Line styles, explained; returns the legend and its bottom.
-pub(crate) fn push_legend(has_rolls: bool) -> (Group, f64) {
-    let x = PANEL_X + 10.0;
-    let mut y = PANEL_Y + PANEL_H + 28.0;
+pub(crate) fn push_legend(has_rolls: bool, x: f64, top: f64) -> (Group, f64) {
+    let mut y = top;
     let mut g = Group::new().set("class", "legend");
     let sample = |d: String| {
         Path::new()

@@ -91,6 +91,7 @@ mod labels;
 mod layout;
 mod legend;
 mod names;
+mod outline;
 mod palette;
 mod part_panel;
 pub mod png;
@@ -101,7 +102,7 @@ mod simplify;
 mod sketches;
 mod style;
 
-pub use figure::{diagram_svg, diagram_svg_with, Options};
+pub use figure::{diagram_svg, diagram_svg_with, DrawOptions, Options};
 pub use png::{svg_to_png, RenderError};
 pub use shrunk::{guaranteed_svg, guaranteed_svg_with, guaranteed_svg_with_caption};
 /// Parts with more vertices than this are drawn simplified (see the crate docs).

@@ -10,7 +10,7 @@
 //! ```
 
 use suregrasp_core::contact_pairs::Feature;
-use suregrasp_core::diagram::Label;
+use suregrasp_core::diagram::{Label, LabelledRegion};
 use suregrasp_core::part::Part;
 
 /// The part's name, or `part` when it has none.
@@ -47,4 +47,19 @@ pub(crate) fn feature_name(f: Feature) -> String {
 pub(crate) fn edge_with_input(part: &Part, k: usize) -> String {
     let [i, j] = part.edge_input(k);
     format!("e{} (input {i}-{j})", Part::edge_label(k))
+}
+
+/// Regions with less area than this (square degrees) are not drawn: no fill, no label, no
+/// sketch of their grasp (the octagon's seek/avoidance basins are lines, of area 0).
+pub(crate) const MIN_AREA_DEG2: f64 = 1e-9;
+
+/// Whether a region is drawn: it has a polygon and area.
+pub(crate) fn visible(r: &LabelledRegion) -> bool {
+    r.region.area() > MIN_AREA_DEG2 && !r.region.polygons().is_empty()
+}
+
+/// The orientation a region's moves end in, degrees (`None` when the part rolls or wedges).
+/// The one place that reads `LabelledRegion::final_phi`.
+pub(crate) fn final_phi(r: &LabelledRegion) -> Option<f64> {
+    r.final_phi.is_finite().then_some(r.final_phi)
 }

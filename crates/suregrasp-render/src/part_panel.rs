@@ -15,21 +15,70 @@ use svg::node::element::{Circle, Group, Line, Path, Rectangle, Title};
 
 use suregrasp_core::part::Part;
 
-use crate::draw::{centred_text, polygon_d, pushed_out, segment_d, text, unit};
+use crate::draw::{boxed_text, polygon_d, segment_d, text, text_box, unit};
+use crate::fonts::{ASCENT_EM, DESCENT_EM};
+use crate::layout::{inside, Placer};
 use crate::names::edge_with_input;
+use crate::outline::Outline;
 use crate::palette::EdgeColour;
 use crate::simplify;
-use crate::style::{self, num, text_width, LABEL_SIZE, NEUTRAL_TEXT, SMALL_SIZE};
+use crate::style::{self, bold_width, num, text_width, LABEL_SIZE, NEUTRAL_TEXT, SMALL_SIZE};
 
-/// The part in the box `[x, y, w, h]`, its untouchable edges (`avoid`) marked.
+/// The part in the box `[x, y, w, h]`, its untouchable edges (`avoid`) marked. `outline` is
+/// the part's outline ([`Outline`]: the user's, when given, with the hull dashed where they
+/// differ).
+///
+/// Labels are placed greedily ([`Placer`]): edges first (`e_k`, outward along the normal), then
+/// vertices (`V_i` over `input #i`, outward along the bisector), the COF, and the input
+/// indices of the outline's vertices inside the hull; each takes the first free spot near
+/// its feature, clear of the other labels and of every drawn line. If a vertex or edge label
+/// finds no spot, the drawing is redone larger or smaller (three more tries) and the attempt
+/// missing the fewest is kept; what still finds no spot is left out rather than drawn over
+/// another.
 pub(crate) fn part_panel(
     part: &Part,
+    outline: &Outline,
     colours: &[EdgeColour],
     stable: &HashSet<usize>,
     labelled: bool,
     avoid: &[usize],
     panel: [f64; 4],
 ) -> Group {
+    let pads: &[f64] = if labelled {
+        &[58.0, 72.0, 46.0, 90.0]
+    } else {
+        &[30.0, 44.0]
+    };
+    let mut best: Option<(Group, usize)> = None;
+    for &pad in pads {
+        let (g, missing) = drawing(part, outline, colours, stable, labelled, avoid, panel, pad);
+        if missing == 0 {
+            return g;
+        }
+        if best.as_ref().is_none_or(|(_, m)| missing < *m) {
+            best = Some((g, missing));
+        }
+    }
+    best.map_or_else(Group::new, |(g, _)| g)
+}
+
+/// Vertex labels: the name's size and the input index's, and the space between the lines.
+const INPUT_SIZE: f64 = SMALL_SIZE;
+const LINE_GAP: f64 = 2.0;
+
+/// One attempt at the part drawing with `pad` px around the outline; also says how many vertex
+/// and edge labels found no spot.
+#[allow(clippy::too_many_arguments)]
+fn drawing(
+    part: &Part,
+    outline: &Outline,
+    colours: &[EdgeColour],
+    stable: &HashSet<usize>,
+    labelled: bool,
+    avoid: &[usize],
+    panel: [f64; 4],
+    pad: f64,
+) -> (Group, usize) {
     let n = part.len();
     let [panel_x, panel_y, panel_w, panel_h] = panel;
     let mut g = Group::new().set("class", "part").add(
@@ -43,54 +92,74 @@ pub(crate) fn part_panel(
             .set("stroke", "#bbbbbb")
             .set("stroke-width", 0.8),
     );
-    g = g.add(text(
-        panel_x + 10.0,
-        panel_y + 18.0,
-        &format!("part (input coordinates), {n} vertices"),
-        LABEL_SIZE,
-        "start",
-    ));
+    let vertices = outline.input.as_ref().map_or(n, Vec::len);
+    let header = format!("part (input coordinates), {vertices} vertices");
+    let (hx, hy) = (panel_x + 10.0, panel_y + 18.0);
+    g = g.add(text(hx, hy, &header, LABEL_SIZE, "start"));
+    let mut bottom_note = None;
+    if outline.input.is_some() {
+        bottom_note = Some("dashed: hull edges over a notch (fingers touch the hull)");
+    }
+    let note_h = if bottom_note.is_some() { 16.0 } else { 0.0 };
 
     // Fit the outline into the panel, leaving room for labels; y up.
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-    for p in part.vertices() {
+    for p in outline.hull.iter().chain(outline.input.iter().flatten()) {
         x0 = x0.min(p[0]);
         y0 = y0.min(p[1]);
         x1 = x1.max(p[0]);
         y1 = y1.max(p[1]);
     }
-    let pad = if labelled { 58.0 } else { 30.0 };
     let (ax, ay, aw, ah) = (
         panel_x + pad,
         panel_y + 26.0 + pad,
-        panel_w - 2.0 * pad,
-        panel_h - 26.0 - 2.0 * pad,
+        (panel_w - 2.0 * pad).max(10.0),
+        (panel_h - 26.0 - note_h - 2.0 * pad).max(10.0),
     );
     let s = (aw / (x1 - x0).max(1e-300)).min(ah / (y1 - y0).max(1e-300));
     let (cx, cy) = (ax + aw / 2.0, ay + ah / 2.0);
     let (mx, my) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
     let map = |p: [f64; 2]| [cx + (p[0] - mx) * s, cy - (p[1] - my) * s];
-    let vs: Vec<[f64; 2]> = part.vertices().iter().map(|&p| map(p)).collect();
+    let screen = outline.map(map);
+    let vs = &screen.hull;
 
     let huge = n > simplify::HUGE;
-    let mut outline = String::new();
+    let mut fill = String::new();
     if huge {
-        polygon_d(&mut outline, &simplify::polygon(&vs, simplify::TOL_PX));
+        polygon_d(
+            &mut fill,
+            &simplify::polygon(screen.filled(), simplify::TOL_PX),
+        );
     } else {
-        polygon_d(&mut outline, &vs);
+        polygon_d(&mut fill, screen.filled());
     }
     g = g.add(
         Path::new()
-            .set("d", outline.clone())
+            .set("d", fill.clone())
             .set("fill", "#eeeeee")
+            .set("fill-rule", "evenodd")
             .set("stroke", "none"),
     );
+    if let Some(input) = &screen.input {
+        // The user's outline, the notch included.
+        let mut d = String::new();
+        polygon_d(&mut d, input);
+        g = g.add(
+            Path::new()
+                .set("class", "input-outline")
+                .set("d", d)
+                .set("fill", "none")
+                .set("stroke", "#222222")
+                .set("stroke-width", 1.4)
+                .set("stroke-linejoin", "round"),
+        );
+    }
     if huge {
         // One outline instead of one coloured line per (sub-pixel) edge.
         g = g.add(
             Path::new()
                 .set("class", "part-outline")
-                .set("d", outline)
+                .set("d", fill)
                 .set("fill", "none")
                 .set("stroke", "#222222")
                 .set("stroke-width", 1.6)
@@ -105,27 +174,65 @@ pub(crate) fn part_panel(
     };
     for k in (0..n).filter(|_| !huge) {
         let (a, b) = (vs[k], vs[(k + 1) % n]);
-        let (stroke, width) = if stable.contains(&k) {
-            (colours[k].stroke.as_str(), 3.2)
-        } else {
-            ("#222222", 1.6)
+        let bridge = screen.hull_only[k];
+        let (stroke, width) = match (stable.contains(&k), bridge) {
+            (true, _) => (colours[k].stroke.as_str(), 3.2),
+            (false, false) => ("#222222", 1.6),
+            (false, true) => ("#777777", 1.4),
         };
-        g = g.add(
-            Line::new()
-                .set("class", "part-edge")
-                .set("data-edge", format!("e{}", k + 1))
-                .set("x1", num(a[0]))
-                .set("y1", num(a[1]))
-                .set("x2", num(b[0]))
-                .set("y2", num(b[1]))
-                .set("stroke", stroke)
-                .set("stroke-width", width)
-                .set("stroke-linecap", "round"),
-        );
+        let mut line = Line::new()
+            .set(
+                "class",
+                if bridge {
+                    "part-edge hull-only"
+                } else {
+                    "part-edge"
+                },
+            )
+            .set("data-edge", format!("e{}", k + 1))
+            .set("x1", num(a[0]))
+            .set("y1", num(a[1]))
+            .set("x2", num(b[0]))
+            .set("y2", num(b[1]))
+            .set("stroke", stroke)
+            .set("stroke-width", width)
+            .set("stroke-linecap", "round");
+        if bridge {
+            line = line
+                .set("stroke-dasharray", "6 4")
+                .set("stroke-linecap", "butt");
+        }
+        g = g.add(line);
     }
     for &k in avoid {
         g = g.add(untouchable_mark(part, k, vs[k], vs[(k + 1) % n], 1.0));
     }
+
+    // Labels: the placer keeps them inside the panel, off the drawn lines, off the part and
+    // off each other.
+    let inner = [
+        panel_x + 4.0,
+        panel_y + 24.0,
+        panel_x + panel_w - 4.0,
+        panel_y + panel_h - 4.0 - note_h,
+    ];
+    let mut placer = Placer::new(inner, screen.segments(), vec![screen.filled().to_vec()]);
+    placer.block(text_box(hx, hy, &header, LABEL_SIZE, "start", false));
+    let c = map(part.cof());
+    let r = 5.0;
+    placer.block([
+        c[0] - r - 1.0,
+        c[1] - r - 1.0,
+        c[0] + r + 1.0,
+        c[1] + r + 1.0,
+    ]);
+    let dot = |v: [f64; 2]| [v[0] - 3.0, v[1] - 3.0, v[0] + 3.0, v[1] + 3.0];
+    for &v in vs.iter().filter(|_| !huge) {
+        placer.block(dot(v));
+    }
+    let mut missing = 0;
+    let mut dots = Group::new();
+    let mut labels = Group::new();
     for k in (0..n).filter(|&k| labelled || k == 0) {
         let (a, b) = (vs[k], vs[(k + 1) % n]);
         // Without per-vertex labels, e1's label also says where the numbering starts.
@@ -135,16 +242,22 @@ pub(crate) fn part_panel(
             format!("e1 from V1 (input #{})", part.input_index(0))
         };
         let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-        let (w, h) = (text_width(&name, LABEL_SIZE), LABEL_SIZE);
-        let gap = if labelled { 5.0 } else { 12.0 };
-        let c = pushed_out(mid, normal(k), gap, w, h);
+        let (w, h) = (
+            bold_width(&name, LABEL_SIZE),
+            (ASCENT_EM + DESCENT_EM) * LABEL_SIZE,
+        );
+        let gap = if labelled { 4.0 } else { 12.0 };
+        let Some(c) = placer.place(mid, normal(k), gap, w, h) else {
+            missing += 1;
+            continue;
+        };
         if !labelled {
             // A leader from the (short) edge to the side of the label box facing it.
             let (dx, dy) = (mid[0] - c[0], mid[1] - c[1]);
             let t = 1.0 / (dx.abs() / (w / 2.0 + 2.0)).max(dy.abs() / (h / 2.0 + 2.0));
             let mut d = String::new();
             segment_d(&mut d, mid, [c[0] + t * dx, c[1] + t * dy]);
-            g = g.add(
+            labels = labels.add(
                 Path::new()
                     .set("d", d)
                     .set("stroke", "#555555")
@@ -158,25 +271,15 @@ pub(crate) fn part_panel(
         } else {
             NEUTRAL_TEXT
         };
-        g = g.add(
-            centred_text(c, &name, LABEL_SIZE)
+        labels = labels.add(
+            boxed_text(c, &name, LABEL_SIZE)
                 .set("class", "part-edge-label")
                 .set("font-weight", "bold")
                 .set("fill", colour),
         );
     }
-    let mut dots = Group::new();
-    if !labelled {
-        let v = vs[0];
-        dots = dots.add(
-            Circle::new()
-                .set("cx", num(v[0]))
-                .set("cy", num(v[1]))
-                .set("r", 2.4)
-                .set("fill", "black"),
-        );
-    }
-    for k in (0..n).filter(|_| labelled) {
+
+    for k in (0..n).filter(|&k| labelled || k == 0) {
         let v = vs[k];
         dots = dots.add(
             Circle::new()
@@ -185,6 +288,9 @@ pub(crate) fn part_panel(
                 .set("r", 2.4)
                 .set("fill", "black"),
         );
+        if !labelled {
+            continue;
+        }
         // Vertex V_{k+1} joins e_k (before) and e_{k+1} (after).
         let u = unit({
             let (p, q) = (normal((k + n - 1) % n), normal(k));
@@ -194,53 +300,108 @@ pub(crate) fn part_panel(
             format!("V{}", k + 1),
             format!("input #{}", part.input_index(k)),
         );
-        let w = text_width(&name, LABEL_SIZE).max(text_width(&input, SMALL_SIZE));
-        let h = LABEL_SIZE + SMALL_SIZE + 2.0;
-        let c = pushed_out(v, u, 4.0, w, h);
+        let w = text_width(&name, LABEL_SIZE).max(text_width(&input, INPUT_SIZE));
+        let h = (ASCENT_EM + DESCENT_EM) * (LABEL_SIZE + INPUT_SIZE) + LINE_GAP;
+        let Some(c) = placer.place(v, u, 3.0, w, h) else {
+            missing += 1;
+            continue;
+        };
         let top = c[1] - h / 2.0;
-        g = g.add(
+        let second =
+            top + (ASCENT_EM + DESCENT_EM) * LABEL_SIZE + LINE_GAP + ASCENT_EM * INPUT_SIZE;
+        labels = labels.add(
             Group::new()
                 .set("class", "part-vertex-label")
                 .add(text(
                     c[0],
-                    top + LABEL_SIZE * 0.85,
+                    top + ASCENT_EM * LABEL_SIZE,
                     &name,
                     LABEL_SIZE,
                     "middle",
                 ))
-                .add(
-                    text(c[0], top + h - 1.0, &input, SMALL_SIZE, "middle").set("fill", "#666666"),
-                ),
+                .add(text(c[0], second, &input, INPUT_SIZE, "middle").set("fill", "#666666")),
         );
     }
-    g = g.add(dots);
-
-    // The COF: a circled cross.
-    let c = map(part.cof());
-    let r = 5.0;
+    // The COF: a circled cross, named up and to the right if there is room.
     let mut cross = String::new();
     segment_d(&mut cross, [c[0] - r, c[1]], [c[0] + r, c[1]]);
     segment_d(&mut cross, [c[0], c[1] - r], [c[0], c[1] + r]);
-    g.add(
-        Group::new()
-            .set("class", "cof")
-            .add(
-                Circle::new()
-                    .set("cx", num(c[0]))
-                    .set("cy", num(c[1]))
-                    .set("r", r)
-                    .set("fill", "white")
-                    .set("stroke", "black")
-                    .set("stroke-width", 1.2),
+    let mut cof = Group::new()
+        .set("class", "cof")
+        .add(
+            Circle::new()
+                .set("cx", num(c[0]))
+                .set("cy", num(c[1]))
+                .set("r", r)
+                .set("fill", "white")
+                .set("stroke", "black")
+                .set("stroke-width", 1.2),
+        )
+        .add(
+            Path::new()
+                .set("d", cross)
+                .set("stroke", "black")
+                .set("stroke-width", 1.2),
+        );
+    let (w, h) = (
+        text_width("COF", SMALL_SIZE),
+        (ASCENT_EM + DESCENT_EM) * SMALL_SIZE,
+    );
+    if let Some(at) = placer.place_on_part(c, unit([1.0, -0.8]), r + 1.0, w, h) {
+        cof = cof.add(boxed_text(at, "COF", SMALL_SIZE).set("class", "cof-label"));
+    }
+
+    // The outline's vertices inside the hull, by input index (small, grey; left out where
+    // there is no room).
+    if labelled {
+        if let Some(input) = &screen.input {
+            let m = input.len();
+            for &i in &screen.inner {
+                let (p, q) = (input[(i + m - 1) % m], input[(i + 1) % m]);
+                let v = input[i];
+                // Away from the part's material: against the mean of the two edge directions.
+                let u = unit([2.0 * v[0] - p[0] - q[0], 2.0 * v[1] - p[1] - q[1]]);
+                let u = if inside(screen.filled(), [v[0] + 4.0 * u[0], v[1] + 4.0 * u[1]]) {
+                    [-u[0], -u[1]]
+                } else {
+                    u
+                };
+                dots = dots.add(
+                    Circle::new()
+                        .set("cx", num(v[0]))
+                        .set("cy", num(v[1]))
+                        .set("r", 1.8)
+                        .set("fill", "#555555"),
+                );
+                let name = format!("#{i}");
+                let (w, h) = (
+                    text_width(&name, INPUT_SIZE),
+                    (ASCENT_EM + DESCENT_EM) * INPUT_SIZE,
+                );
+                if let Some(at) = placer.place(v, u, 3.0, w, h) {
+                    labels = labels.add(
+                        boxed_text(at, &name, INPUT_SIZE)
+                            .set("class", "part-inner-label")
+                            .set("fill", "#666666"),
+                    );
+                }
+            }
+        }
+    }
+    if let Some(note) = bottom_note {
+        g = g.add(
+            text(
+                panel_x + 10.0,
+                panel_y + panel_h - 8.0,
+                note,
+                SMALL_SIZE,
+                "start",
             )
-            .add(
-                Path::new()
-                    .set("d", cross)
-                    .set("stroke", "black")
-                    .set("stroke-width", 1.2),
-            )
-            .add(text(c[0] + 8.0, c[1] - 6.0, "COF", SMALL_SIZE, "start")),
-    )
+            .set("class", "outline-note")
+            .set("fill", "#555555"),
+        );
+    }
+    (g.add(dots).add(labels).add(cof), missing)
 }
 
 /// The mark of untouchable edge `k` drawn from `a` to `b` (screen), `scale` times the part

@@ -59,7 +59,7 @@ pub(crate) fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Grou
                 let [i, j] = part.edge_input(edge);
                 (
                     colours[edge].fill.clone(),
-                    colours[edge].fill.clone(),
+                    colours[edge].solid.clone(),
                     format!(
                         "e{}: the push ends with e{} (input vertices #{i}-#{j}) flat on the plane, φ = {:.2}°",
                         edge + 1,
@@ -83,8 +83,8 @@ pub(crate) fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Grou
                     c.fill
                 };
                 (
-                    fill.clone(),
                     fill,
+                    c.solid,
                     format!(
                         "{}: squeezing ends with {} on plane #1 and {} on plane #2, φ₁ = {:.2}°",
                         label_name(r.label),

@@ -14,7 +14,7 @@ use suregrasp_core::diagram::Diagram;
 use suregrasp_core::part::Part;
 
 use crate::draw::{polygon_d, text};
-use crate::figure::{compose, Options, Overlay};
+use crate::figure::{compose, DrawOptions, Overlay};
 use crate::frame::screen;
 use crate::names::part_name;
 use crate::palette::{edge_colour, Palette};
@@ -71,7 +71,7 @@ pub fn guaranteed_svg_with_caption(
         guaranteed,
         chosen,
         caption,
-        &Options::default(),
+        DrawOptions::default(),
     )
 }
 
@@ -89,13 +89,13 @@ pub fn guaranteed_svg_with_caption(
 /// let svg = guaranteed_svg_with(&tri, &d, &d, None, "", &Options { avoid: &[0, 2] });
 /// assert!(svg.contains("untouchable: e1 (input "));
 /// ```
-pub fn guaranteed_svg_with(
+pub fn guaranteed_svg_with<'a>(
     part: &Part,
     nominal: &Diagram,
     guaranteed: &Diagram,
     chosen: Option<([f64; 2], [f64; 2])>,
     caption: &str,
-    options: &Options,
+    options: impl Into<DrawOptions<'a>>,
 ) -> String {
     let squeezing = guaranteed.kind != suregrasp_core::diagram::DiagramKind::PushStability;
     let palette = Palette::new(part, squeezing);
@@ -121,7 +121,7 @@ pub fn guaranteed_svg_with(
         over,
         legend: Box::new(legend),
     };
-    compose(part, guaranteed, Some(&overlay), options)
+    compose(part, guaranteed, Some(&overlay), &options.into())
 }
 
 /// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across

@@ -18,7 +18,8 @@ use suregrasp_core::numeric::rotate_cw;
 use suregrasp_core::part::Part;
 
 use crate::draw::{polygon_d, text};
-use crate::names::{feature_name, label_name};
+use crate::names::{feature_name, final_phi, label_name, visible};
+use crate::outline::Outline;
 use crate::palette::{EdgeColour, Palette};
 use crate::part_panel::untouchable_mark;
 use crate::simplify;
@@ -40,13 +41,15 @@ struct Grasp {
     colour: EdgeColour,
 }
 
-/// The distinct grasps of `diagram`, in the order of the part's seek lines.
+/// The distinct grasps of `diagram` that have a region with area, in the order of the part's
+/// seek lines.
 fn grasps(diagram: &Diagram, palette: &Palette) -> Vec<Grasp> {
     let mut out: Vec<(usize, Grasp)> = Vec::new();
-    for r in &diagram.regions {
+    for r in diagram.regions.iter().filter(|r| visible(r)) {
         let Label::Grasp { plane1, plane2 } = r.label else {
             continue;
         };
+        let Some(phi) = final_phi(r) else { continue };
         if out.iter().any(|(_, g)| g.label == r.label) {
             continue;
         }
@@ -57,7 +60,7 @@ fn grasps(diagram: &Diagram, palette: &Palette) -> Vec<Grasp> {
                 label: r.label,
                 plane1,
                 plane2,
-                phi: r.final_phi,
+                phi,
                 colour: palette.grasp(r.label),
             },
         ));
@@ -70,6 +73,7 @@ fn grasps(diagram: &Diagram, palette: &Palette) -> Vec<Grasp> {
 /// is `[x, top, width]`. Returns the group and the bottom of what it drew.
 pub(crate) fn sketches(
     part: &Part,
+    outline: &Outline,
     diagram: &Diagram,
     palette: &Palette,
     avoid: &[usize],
@@ -115,7 +119,7 @@ pub(crate) fn sketches(
             ch,
         ];
         bottom = bottom.max(cell[1] + ch);
-        g = g.add(sketch(part, gr, avoid, cell));
+        g = g.add(sketch(part, outline, gr, avoid, cell));
     }
     (g, bottom)
 }
@@ -123,7 +127,7 @@ pub(crate) fn sketches(
 /// One final configuration in the cell `[x, y, w, h]`: the part in the grasp's orientation
 /// between the two fingers, with its contact features highlighted and its untouchable edges
 /// (`avoid`) marked.
-fn sketch(part: &Part, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
+fn sketch(part: &Part, outline: &Outline, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
     let [x, y, w, h] = cell;
     let name = label_name(gr.label);
     let mut g = Group::new()
@@ -172,11 +176,8 @@ fn sketch(part: &Part, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
     ];
     let d = rotate_cw(e1, gr.phi);
     let nrm = [-d[1], d[0]];
-    let uv: Vec<[f64; 2]> = part
-        .vertices()
-        .iter()
-        .map(|p| [p[0] * d[0] + p[1] * d[1], p[0] * nrm[0] + p[1] * nrm[1]])
-        .collect();
+    let frame = |p: [f64; 2]| [p[0] * d[0] + p[1] * d[1], p[0] * nrm[0] + p[1] * nrm[1]];
+    let uv: Vec<[f64; 2]> = part.vertices().iter().map(|&p| frame(p)).collect();
     let (mut u0, mut u1, mut v0, mut v1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for p in &uv {
         u0 = u0.min(p[0]);
@@ -224,21 +225,46 @@ fn sketch(part: &Part, gr: &Grasp, avoid: &[usize], cell: [f64; 4]) -> Group {
                     .set("fill", gr.colour.text.clone()),
             );
     }
-    let mut outline = String::new();
+    let mut hull = String::new();
     if pts.len() > simplify::HUGE {
-        polygon_d(&mut outline, &simplify::polygon(&pts, simplify::TOL_PX));
+        polygon_d(&mut hull, &simplify::polygon(&pts, simplify::TOL_PX));
     } else {
-        polygon_d(&mut outline, &pts);
+        polygon_d(&mut hull, &pts);
     }
-    g = g.add(
-        Path::new()
-            .set("class", "sketch-part")
-            .set("d", outline)
-            .set("fill", "#e9e9e9")
-            .set("stroke", "#222222")
-            .set("stroke-width", 1.1)
-            .set("stroke-linejoin", "round"),
-    );
+    let part_path = Path::new()
+        .set("class", "sketch-part")
+        .set("d", hull)
+        .set("stroke-linejoin", "round");
+    if let Some(input) = &outline.input {
+        // The real outline filled, the hull (where the fingers touch) dashed over the notch.
+        let mut d = String::new();
+        let input: Vec<[f64; 2]> = input.iter().map(|&p| map(frame(p))).collect();
+        polygon_d(&mut d, &input);
+        g = g
+            .add(
+                Path::new()
+                    .set("class", "sketch-outline")
+                    .set("d", d)
+                    .set("fill", "#e9e9e9")
+                    .set("stroke", "#222222")
+                    .set("stroke-width", 1.1)
+                    .set("stroke-linejoin", "round"),
+            )
+            .add(
+                part_path
+                    .set("fill", "none")
+                    .set("stroke", "#777777")
+                    .set("stroke-width", 0.9)
+                    .set("stroke-dasharray", "4 3"),
+            );
+    } else {
+        g = g.add(
+            part_path
+                .set("fill", "#e9e9e9")
+                .set("stroke", "#222222")
+                .set("stroke-width", 1.1),
+        );
+    }
     let n = pts.len();
     for &k in avoid {
         g = g.add(untouchable_mark(part, k, pts[k], pts[(k + 1) % n], 0.6));

@@ -8,6 +8,8 @@
 //! assert_eq!(num(12.3456), "12.35");
 //! ```
 
+use crate::fonts::{self, Weight};
+
 /// The generic font stack used for every text element.
 pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, sans-serif";
 
@@ -50,10 +52,15 @@ pub fn num(x: f64) -> String {
     format!("{r}")
 }
 
-/// Approximate advance width of `text` at `size` px in DejaVu Sans (about 0.62 em per glyph on
-/// average for the short labels drawn here); used only to reserve room for labels.
+/// Advance width of `text` at `size` px, regular weight, in the embedded font (what the
+/// layout reserves; see [`crate::fonts`]).
 pub fn text_width(text: &str, size: f64) -> f64 {
-    text.chars().count() as f64 * 0.62 * size
+    fonts::text_width(text, size, Weight::Normal)
+}
+
+/// [`text_width`] for bold text.
+pub fn bold_width(text: &str, size: f64) -> f64 {
+    fonts::text_width(text, size, Weight::Bold)
 }
 
 #[cfg(test)]

@@ -14,9 +14,7 @@ use crate::frame::{
 use crate::names::label_name;
 use crate::palette::edge_colour;
 use crate::sketches;
-use crate::style::{
-    self, num, text_width, AXIS_TITLE_SIZE, FONT_FAMILY, REGION_LABEL_SIZE, TICK_SIZE,
-};
+use crate::style::{self, num, text_width, AXIS_TITLE_SIZE, FONT_FAMILY, TICK_SIZE};
 use crate::{
     diagram_svg, diagram_svg_with, guaranteed_svg_with, guaranteed_svg_with_caption, Options,
 };
@@ -136,13 +134,14 @@ fn triangle_diagram_has_the_papers_structure() {
         "triangle — push-stability — μ = 0.25, α = 14.04°"
     );
 
-    // Exactly three region labels, one per edge, each inside its own colour's region.
+    // One region label per edge's region, e1's in both its pieces (below phi = 0 + alpha and
+    // above 360 - alpha), each inside its own colour's region.
     let mut labels: Vec<&str> = with_class(&els, "region-label")
         .iter()
         .map(|e| e.text.as_str())
         .collect();
     labels.sort_unstable();
-    assert_eq!(labels, ["e1", "e2", "e3"]);
+    assert_eq!(labels, ["e1", "e1", "e2", "e3"]);
     let regions = with_class(&els, "region");
     assert_eq!(regions.len(), 3);
     let fills: HashSet<&str> = regions.iter().map(|r| r.attrs["fill"].as_str()).collect();
@@ -153,7 +152,7 @@ fn triangle_diagram_has_the_papers_structure() {
     for l in with_class(&els, "region-label") {
         let (lx, ly): (f64, f64) = (l.attrs["x"].parse().unwrap(), l.attrs["y"].parse().unwrap());
         // The text is centred on its spot: undo the baseline offset of `centred_text`.
-        let ly = ly - 0.35 * REGION_LABEL_SIZE;
+        let ly = ly - 0.35 * attr(l, "font-size");
         let (delta, phi) = ((lx - X0) / SCALE, (Y0 + PLOT_H - ly) / SCALE);
         match d.locate(delta, phi) {
             suregrasp_core::diagram::Location::Inside(r) => {
@@ -294,7 +293,9 @@ fn octagon_rolls_outside_the_middle_strip() {
         .map(|e| e.text.as_str())
         .collect();
     assert!(labels.contains(&"rolls"));
-    assert_eq!(labels.len(), 9, "{labels:?}");
+    // Every edge's region and both pieces of e1's and of the rolling region (either side of
+    // the stable middle strip).
+    assert_eq!(labels.len(), 11, "{labels:?}");
 }
 
 #[test]
@@ -412,7 +413,8 @@ fn triangle_squeeze_grasp_has_two_labelled_grasps_and_their_sketches() {
     let labels = with_class(&els, "region-label");
     let mut names: Vec<&str> = labels.iter().map(|e| e.text.as_str()).collect();
     names.sort_unstable();
-    assert_eq!(names, ["(V3,e1)", "(e1,V3)"]);
+    // (e1,V3) is labelled in both its pieces, at the bottom and the top.
+    assert_eq!(names, ["(V3,e1)", "(e1,V3)", "(e1,V3)"]);
     for l in &labels {
         let (delta, phi) = label_point(l);
         match d.locate(delta, phi) {
