@@ -15,6 +15,7 @@ use std::time::Instant;
 use suregrasp_core::diagram::{Diagram, DiagramKind, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::report::{query, FeatureRef, QueryReport};
+use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
 use suregrasp_sim::validate::{agrees, diagrams, outcome_name};
 use suregrasp_sim::{End, Friction, MoveResult, Settings, SimError, Touch, Trajectory};
 
@@ -226,16 +227,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// Snapshots of the part (outlines, COF) and the fingers' faces over the move, in the table
-/// frame (millimetres, y up), the last one bold: finger 1 under the part, finger 2 (two-finger
-/// motions, once it is there) over it.
+/// The picture of the move: [`simulation_picture`] drawn by `suregrasp_render::simulation`.
 pub fn snapshots_svg(
     part: &Part,
     r: &MoveResult,
@@ -243,6 +235,25 @@ pub fn snapshots_svg(
     phi: f64,
     delta: f64,
 ) -> String {
+    simulation_svg(&simulation_picture(part, r, motion, phi, delta))
+}
+
+/// The simulator's result as the render crate's plain data: every snapshot's outline and COF
+/// in the table frame (millimetres, y up), each finger's face as a segment running so the part
+/// lies on its left, and each finger's starting direction of motion.
+///
+/// The fingers' geometry is the simulator's convention (`suregrasp-sim`'s `push` and `squeeze`):
+/// faces along the table's x axis, finger 1 (plane #1) below the part moving along
+/// `(cos delta, sin delta)`, finger 2 (plane #2) above it moving along `(cos delta, -sin delta)`.
+/// The fingers are long boxes; each face is drawn over the part's extent along x at that moment
+/// and 8 mm either side.
+pub fn simulation_picture(
+    part: &Part,
+    r: &MoveResult,
+    motion: suregrasp_sim::Motion,
+    phi: f64,
+    delta: f64,
+) -> Simulation {
     let scale = r.trajectory.scale_m_per_unit * 1000.0; // mm per part unit
     let local: Vec<[f64; 2]> = part
         .vertices()
@@ -250,45 +261,45 @@ pub fn snapshots_svg(
         .map(|p| [p[0] * scale, p[1] * scale])
         .collect();
     let cof = [part.cof()[0] * scale, part.cof()[1] * scale];
-    // At most 8 snapshots, evenly spread, always the first (at rest) and the last.
-    let all = &r.snapshots;
-    let k = all.len().min(8);
-    let picks: Vec<usize> = if k <= 1 {
-        (0..all.len()).collect()
-    } else {
-        let mut v: Vec<usize> = (0..k).map(|i| i * (all.len() - 1) / (k - 1)).collect();
-        v.dedup();
-        v
-    };
-    let mm = |p: [f64; 2]| [p[0] * 1000.0, p[1] * 1000.0];
-    // (outline, COF, finger face points) per snapshot, millimetres.
-    type Frame = (Vec<[f64; 2]>, [f64; 2], [Option<[f64; 2]>; 2]);
-    let poses: Vec<Frame> = picks
+    let snapshots = r
+        .snapshots
         .iter()
-        .map(|&i| {
-            let s = &all[i];
+        .map(|s| {
             let pose = suregrasp_sim::world::Pose2 {
                 x: s.part.x * 1000.0,
                 y: s.part.y * 1000.0,
                 yaw: s.part.yaw,
             };
-            let pts = local.iter().map(|&p| pose.apply(p)).collect();
-            let face = |k: usize| s.finger_faces.get(k).copied().flatten().map(mm);
-            (pts, pose.apply(cof), [face(0), face(1)])
+            let outline: Vec<[f64; 2]> = local.iter().map(|&p| pose.apply(p)).collect();
+            let (lo, hi) = outline
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[0]), b.max(p[0])));
+            let fingers = s
+                .finger_faces
+                .iter()
+                .enumerate()
+                .map(|(k, face)| {
+                    face.map(|f| {
+                        let y = f[1] * 1000.0;
+                        let (a, b) = ([lo - 8.0, y], [hi + 8.0, y]);
+                        // Finger 1's part lies above (left of +x), finger 2's below.
+                        if k == 0 {
+                            [a, b]
+                        } else {
+                            [b, a]
+                        }
+                    })
+                })
+                .collect();
+            SimSnapshot {
+                time_s: s.time_s,
+                cof: pose.apply(cof),
+                outline,
+                fingers,
+            }
         })
         .collect();
-    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-    for (pts, _, f) in &poses {
-        for p in pts.iter().chain(f.iter().flatten()) {
-            x0 = x0.min(p[0]);
-            y0 = y0.min(p[1]);
-            x1 = x1.max(p[0]);
-            y1 = y1.max(p[1]);
-        }
-    }
-    let pad = 15.0;
-    let (x0, y0, x1, y1) = (x0 - pad, y0 - pad - 6.0, x1 + pad, y1 + pad);
-    let (w, h) = (x1 - x0, y1 - y0);
+    let (sd, cd) = delta.to_radians().sin_cos();
     let title = if r.fingers.len() == 2 {
         format!(
             "{}: {}, phi {:.2}, delta {:.2}: {}",
@@ -312,89 +323,9 @@ pub fn snapshots_svg(
             }
         )
     };
-    let px = 900.0_f64.min(6.0 * w).max(300.0);
-    let py = px * h / w + 30.0;
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{px:.0}\" height=\"{py:.0}\" viewBox=\"{:.3} {:.3} {w:.3} {:.3}\">\n",
-        x0,
-        -y1 - 30.0 * w / px,
-        h + 30.0 * w / px
-    );
-    let sw = w / px; // one pixel in mm
-    s.push_str(&format!(
-        "<rect x=\"{x0:.3}\" y=\"{:.3}\" width=\"{w:.3}\" height=\"{:.3}\" fill=\"white\"/>\n",
-        -y1 - 30.0 * sw,
-        h + 30.0 * sw
-    ));
-    s.push_str(&format!(
-        "<text x=\"{:.3}\" y=\"{:.3}\" font-family=\"sans-serif\" font-size=\"{:.3}\">{}</text>\n",
-        x0 + 8.0 * sw,
-        -y1 - 10.0 * sw,
-        13.0 * sw,
-        escape(&title)
-    ));
-    let last = poses.len().saturating_sub(1);
-    for (i, (pts, c, f)) in poses.iter().enumerate() {
-        let t = if last == 0 {
-            1.0
-        } else {
-            i as f64 / last as f64
-        };
-        let opacity = 0.25 + 0.75 * t;
-        let width = if i == last { 2.5 } else { 1.0 } * sw;
-        let colour = if i == last { "#1f4e9c" } else { "#555555" };
-        let path: Vec<String> = pts
-            .iter()
-            .map(|p| format!("{:.3},{:.3}", p[0], -p[1]))
-            .collect();
-        s.push_str(&format!(
-            "<polygon points=\"{}\" fill=\"{colour}\" fill-opacity=\"{:.3}\" stroke=\"{colour}\" stroke-opacity=\"{opacity:.3}\" stroke-width=\"{width:.3}\"/>\n",
-            path.join(" "),
-            0.08 * opacity
-        ));
-        s.push_str(&format!(
-            "<circle cx=\"{:.3}\" cy=\"{:.3}\" r=\"{:.3}\" fill=\"{colour}\" fill-opacity=\"{opacity:.3}\"/>\n",
-            c[0],
-            -c[1],
-            2.0 * sw
-        ));
-        // The fingers: faces along x of the table frame, drawn as 2 mm bars, finger 1 under
-        // the part (SVG y is minus table y), finger 2 over it.
-        let (lo, hi) = pts
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[0]), b.max(p[0])));
-        for (k, face) in f.iter().enumerate() {
-            let Some(face) = face else { continue };
-            let y = if k == 0 { -face[1] } else { -face[1] - 2.0 };
-            s.push_str(&format!(
-                "<rect x=\"{:.3}\" y=\"{y:.3}\" width=\"{:.3}\" height=\"2\" fill=\"{}\" fill-opacity=\"{:.3}\"/>\n",
-                lo - 8.0,
-                hi - lo + 16.0,
-                if k == 0 { "#b33" } else { "#2a7f3f" },
-                if i == last { 0.9 } else { 0.15 + 0.5 * t }
-            ));
-        }
+    Simulation {
+        title,
+        snapshots,
+        motion: vec![[cd, sd], [cd, -sd]],
     }
-    // The push direction, from the first finger position.
-    if let Some((pts, _, [Some(f), _])) = poses.first() {
-        let lo = pts.iter().map(|p| p[0]).fold(f64::MAX, f64::min);
-        let (sd, cd) = delta.to_radians().sin_cos();
-        let (ax, ay) = (lo - 4.0, f[1] - 6.0);
-        let len = 12.0;
-        s.push_str(&format!(
-            "<line x1=\"{ax:.3}\" y1=\"{:.3}\" x2=\"{:.3}\" y2=\"{:.3}\" stroke=\"#b33\" stroke-width=\"{:.3}\"/>\n",
-            -ay,
-            ax + len * cd,
-            -(ay + len * sd),
-            1.5 * sw
-        ));
-        s.push_str(&format!(
-            "<circle cx=\"{:.3}\" cy=\"{:.3}\" r=\"{:.3}\" fill=\"#b33\"/>\n",
-            ax + len * cd,
-            -(ay + len * sd),
-            3.0 * sw
-        ));
-    }
-    s.push_str("</svg>\n");
-    s
 }

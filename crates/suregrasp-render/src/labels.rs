@@ -156,9 +156,9 @@ pub(crate) fn plan_region_labels(
             }
             // The anchor: the point deepest inside the polygon, clear of the drawn lines if
             // there is room for a dot.
-            let anchor = layout::label_spot(pts, &all_segs, 6.0, 6.0)
+            let anchor = layout::anchor_spot(pts, &all_segs, 6.0, 6.0)
                 .filter(|&(_, fit)| fit >= 1.0)
-                .or_else(|| layout::label_spot(pts, &[], 1.0, 1.0));
+                .or_else(|| layout::anchor_spot(pts, &[], 1.0, 1.0));
             let Some((anchor, _)) = anchor else { continue };
             callouts.push(Callout {
                 name: name.clone(),

@@ -69,6 +69,32 @@ pub fn label_spot(
     w: f64,
     h: f64,
 ) -> Option<([f64; 2], f64)> {
+    spot(poly, obstacles, w, h, false)
+}
+
+/// [`label_spot`], then moved right along its row as far as the fit stays at least
+/// [`RIGHT_SHARE`] of the best: an anchor for a leader line to the right margin (in a long
+/// thin region every point of the middle row is about as deep, and the shortest leader is
+/// the clearest).
+pub fn anchor_spot(
+    poly: &[[f64; 2]],
+    obstacles: &[([f64; 2], [f64; 2])],
+    w: f64,
+    h: f64,
+) -> Option<([f64; 2], f64)> {
+    spot(poly, obstacles, w, h, true)
+}
+
+/// How much of the best fit [`anchor_spot`] gives up to move right.
+pub const RIGHT_SHARE: f64 = 0.6;
+
+fn spot(
+    poly: &[[f64; 2]],
+    obstacles: &[([f64; 2], [f64; 2])],
+    w: f64,
+    h: f64,
+    right: bool,
+) -> Option<([f64; 2], f64)> {
     let n = poly.len();
     if n < 3 || !(w > 0.0 && h > 0.0) {
         return None;
@@ -154,7 +180,20 @@ pub fn label_spot(
             looked += 1;
         }
     }
-    let (c, f) = best;
+    let (mut c, mut f) = best;
+    if right && f > 0.0 {
+        // Scan the row from the right end towards the best spot, a quarter label at a time.
+        let mut x = x1;
+        while x > c[0] {
+            let p = [x, c[1]];
+            let fp = fit(p);
+            if fp >= RIGHT_SHARE * f {
+                (c, f) = (p, fp);
+                break;
+            }
+            x -= 0.5;
+        }
+    }
     Some(([c[0] / sx, c[1] / sy], f))
 }
 
@@ -482,5 +521,11 @@ mod tests {
         let sliver = [[0.0, 0.0], [300.0, 0.0], [300.0, 0.4], [0.0, 0.4]];
         let (c, fit) = label_spot(&sliver, &[], 40.0, 12.0).unwrap();
         assert!(fit > 0.0 && fit < 0.1 && inside(&sliver, c), "{c:?} {fit}");
+        // The anchor for a leader: as deep, near the right end.
+        let (a, f) = anchor_spot(&sliver, &[], 2.0, 2.0).unwrap();
+        assert!(
+            inside(&sliver, a) && f >= RIGHT_SHARE * fit.min(0.2) && a[0] > 290.0,
+            "{a:?} {f}"
+        );
     }
 }

@@ -99,6 +99,7 @@ pub mod poses;
 mod regions;
 mod shrunk;
 mod simplify;
+pub mod simulation;
 mod sketches;
 mod style;
 
