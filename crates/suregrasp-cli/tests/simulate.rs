@@ -93,7 +93,21 @@ fn simulate_writes_snapshots_as_svg() {
     let text = fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg"));
     assert!(text.contains("triangle: push, phi 100.00, delta 90.00: stable on e3"));
-    assert!(text.matches("<polygon").count() >= 3);
+    // The poses (at least at rest, at contact and at the end), each with finger 1's face, and
+    // the picture's axes, scale bar and arrowheads (suregrasp-render's simulation module).
+    assert!(text.matches("class=\"pose\"").count() >= 3);
+    assert!(text.matches("class=\"finger\" data-finger=\"1\"").count() >= 3);
+    for class in [
+        "axis-x",
+        "axis-y",
+        "scale-bar",
+        "motion",
+        "cof-path",
+        "time-stamp",
+    ] {
+        assert!(text.contains(&format!("class=\"{class}\"")), "{class}");
+    }
+    assert!(text.contains("<marker") && text.contains("marker-end=\"url(#sg-arrow-1)\""));
 }
 
 #[test]
@@ -127,8 +141,17 @@ fn simulate_squeezes_with_both_fingers_and_draws_them() {
     assert!(sq["squeeze_rotation_deg"].as_f64().unwrap() < -5.0);
     let text = fs::read_to_string(&svg).unwrap();
     assert!(text.contains("triangle: squeeze, phi 8.00, delta 90.00: (e1,V3)"));
-    // Both fingers drawn: finger 1 red, finger 2 green.
-    assert!(text.contains("#b33") && text.contains("#2a7f3f"));
+    // Both fingers drawn, each with its direction of motion.
+    for k in ["1", "2"] {
+        assert!(
+            text.contains(&format!("class=\"finger\" data-finger=\"{k}\"")),
+            "{k}"
+        );
+        assert!(
+            text.contains(&format!("class=\"motion\" data-finger=\"{k}\"")),
+            "{k}"
+        );
+    }
 
     // Finger 2 first, 5 mm of push, then the squeeze: the other side's grasp.
     let j = simulate(&[

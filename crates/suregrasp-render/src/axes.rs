@@ -139,7 +139,7 @@ pub(crate) fn plane2_axes() -> Group {
         );
         top = top.add(text(
             x_of(delta1 as f64),
-            yt - 7.0,
+            yt - 8.5,
             &(180 - delta1).to_string(),
             TICK_SIZE,
             "middle",

@@ -211,7 +211,8 @@ pub(crate) fn compose(
         labelled,
         squeezing,
     ));
-    let width = panel_x + PANEL_W + 16.0;
+    // Whole pixels, so a PNG at scale 1 has no half-covered edge.
+    let width = (panel_x + PANEL_W + 16.0).ceil();
     let (mut height, mut side, legend_x, legend_bottom) = if squeezing {
         plot = plot.add(plane2_axes());
         if !diagram.regions.iter().any(visible) {
@@ -270,6 +271,7 @@ pub(crate) fn compose(
         height = height.max(bottom + 16.0);
     }
 
+    let height = height.ceil();
     let doc = Document::new()
         .set("width", num(width))
         .set("height", num(height))
