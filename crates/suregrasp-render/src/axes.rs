@@ -4,9 +4,14 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let g = axes(false);
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let push = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! let squeeze = suregrasp_render::diagram_svg(&tri, &suregrasp_core::grasp::squeeze_grasp(&tri));
+//! assert!(push.contains("φ (deg)") && !push.contains("class=\"axis-right\""));
+//! assert!(squeeze.contains("φ₁ (deg)") && squeeze.contains("class=\"axis-right\""));
 //! ```
 
 use svg::node::element::{Group, Path, Rectangle};

@@ -4,11 +4,14 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let mut d = String::new();
-//! polygon_d(&mut d, &[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]);
-//! assert_eq!(d, "M0 0L1 0L0 1Z");
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! // Every text is placed by x, y, size and anchor; coordinates have at most two decimals.
+//! assert!(svg.contains("text-anchor=\"middle\"") && svg.contains("font-size=\"12\""));
+//! assert!(!svg.contains(".000"));
 //! ```
 
 use std::fmt::Write as _;

@@ -47,7 +47,7 @@ pub fn diagram_svg(part: &Part, diagram: &Diagram) -> String {
 /// The untouchable edges to mark, the options of today's callers; a drawing takes
 /// [`DrawOptions`], which adds the user's outline, and converts these into it (`&Options`
 /// works wherever `&DrawOptions` does). The default marks nothing and draws exactly what
-/// [`diagram_svg`] and [`guaranteed_svg`] draw.
+/// [`diagram_svg`] and [`guaranteed_svg`](crate::guaranteed_svg) draw.
 ///
 /// (Two types rather than one field more here: a field more would break every
 /// `Options { avoid }` written today.)

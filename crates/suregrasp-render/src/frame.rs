@@ -7,10 +7,13 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! assert_eq!(screen([0.0, 360.0]), [X0, Y0]);
-//! assert_eq!(screen([180.0, 0.0]), [X0 + PLOT_W, Y0 + PLOT_H]);
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! // The plot: 180 degrees of delta across 288 px, 360 of phi up 576 px (1.6 px a degree).
+//! assert!(svg.contains(r##"class="frame" fill="none" height="576" stroke="#222" stroke-width="0.8" width="288" x="104" y="72""##));
 //! ```
 
 /// Pixels per degree, on both axes.

@@ -3,9 +3,15 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let g = region_labels(part, diagram, &drawn, &palette, squeezing);
+//! ```
+//! use suregrasp_core::{grasp::seek_avoidance_diagram, part::Part};
+//! let pts = [[0.0, 0.0], [12.0, 0.0], [14.0, 6.0], [6.0, 11.0], [-2.0, 5.0]];
+//! let (pentagon, _) = Part::new("pentagon", &pts, Some([5.5, 4.0]), 0.3).unwrap();
+//! let svg = suregrasp_render::diagram_svg(&pentagon, &seek_avoidance_diagram(&pentagon));
+//! // Wide basins are named inside; the hairline ones in the callout column, by a leader.
+//! assert!(svg.contains("class=\"region-label\" data-anchor="));
+//! assert!(svg.contains("class=\"region-label callout\" data-anchor="));
+//! assert!(svg.contains("class=\"leader\" data-anchor="));
 //! ```
 
 use std::collections::HashSet;

@@ -1,5 +1,19 @@
 //! Label placement: spreading margin labels apart and finding room for a label inside a
-//! region's polygon. Both work on the exact geometry (no raster, no sampling of the drawing).
+//! region's polygon, and a greedy placer for labels around a drawing (the part panel's, the
+//! pose numbers). All work on the exact geometry (no raster, no sampling of the drawing).
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{grasp::push_grasp, part::Part};
+//! let c = 9.238795325112868;
+//! let s = 3.826834323650898;
+//! let pts = [[-s, -c], [s, -c], [c, -s], [c, s], [s, c], [-s, c], [-c, s], [-c, -s]];
+//! let (oct, _) = Part::new("octagon", &pts, Some([0.0, 0.0]), 1.0).unwrap();
+//! // The octagon's push-grasp regions are 45-degree triangles: each label is fitted inside one.
+//! let svg = suregrasp_render::diagram_svg(&oct, &push_grasp(&oct));
+//! assert_eq!(svg.matches("class=\"region-label\"").count(), 9);
+//! ```
 
 use suregrasp_core::region::linf_to_segment;
 

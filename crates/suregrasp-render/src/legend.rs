@@ -3,9 +3,14 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let (g, bottom) = push_legend(true);
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! assert!(svg.contains("convergent: the edge lands flat and stays"));
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::grasp::squeeze_grasp(&tri));
+//! assert!(svg.contains("seek line: a stable grasp, squeezing stops"));
 //! ```
 
 use svg::node::element::{Group, Path, Rectangle};

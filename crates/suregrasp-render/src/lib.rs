@@ -10,14 +10,22 @@
 //!   `e_k` at the right margin (`e1` both at 0 and at 360, which are the same line). The vertex
 //!   first-contact bands are marked on a bracket in the left margin and labelled `V_i` (band of
 //!   `V_i` between `xi_i` below and `xi_{i-1}` above).
-//! * **Regions.** Every labelled region is filled with a light colour of its own (the same hue
-//!   as its edge in the part drawing) and labelled inside its largest polygon (`e2`); the region
-//!   where the part rolls forever is hatched grey and labelled `rolls`.
+//! * **Regions.** Every labelled region is filled with a colour of its own (the same as its
+//!   edge's in the part drawing; Paul Tol's colour-blind-safe "light" scheme, then the same
+//!   colours hatched, dotted or cross-hatched once its eight run out) and every polygon of it
+//!   is labelled (`e2`): inside, at the largest size that fits, or, when none fits, in a
+//!   callout column right of the plot joined by a leader line to a dot inside the region
+//!   (`labels`). The region where the part rolls forever is hatched grey and labelled `rolls`.
+//!   Regions without area (the octagon's seek/avoidance basins) are not drawn, labelled or
+//!   sketched.
 //! * **Boundaries.** Convergent (an edge lies flat and stays) as a double line, divergent as a
 //!   single bold line, and the ends of partial convergence (`delta` fixed) dashed.
 //! * **Part.** The polygon in the user's coordinates, scaled to fit, with its edges `e_k` in
 //!   their regions' colours (black when the edge is never stable), its vertices `V_i` with the
-//!   user's input index (`input #3`) and the centre of friction as a circled cross.
+//!   user's input index (`input #3`) and the centre of friction as a circled cross; every label
+//!   placed clear of the others and of the drawing. With the user's outline
+//!   ([`DrawOptions::input_outline`]) a non-convex part is drawn as it is, the hull's edges
+//!   dashed where they bridge a notch (`outline`).
 //!
 //! The squeezing diagrams (seek/avoidance, offset-grasp for either plane, squeeze-grasp and
 //! push-grasp: Figures 42, 44-46, 58) use the same axes and add:
@@ -51,7 +59,7 @@
 //!
 //! Everything drawn is the computed geometry itself: region polygons from
 //! [`Region::polygons`](suregrasp_core::region::Region::polygons) and boundary segments from
-//! [`Diagram::boundaries`], written as exact vector paths (coordinates rounded to 1/100 px).
+//! [`Diagram::boundaries`](suregrasp_core::diagram::Diagram::boundaries), written as exact vector paths (coordinates rounded to 1/100 px).
 //! Nothing is rasterised or sampled.
 //!
 //! Parts with more than 2000 vertices are drawn simplified, within 0.05 px, and say so in a note
@@ -60,15 +68,34 @@
 //! Parts with more than 24 edges get no per-feature labels (they would overlap); only `e1` and
 //! `V1` are named in the part drawing, so the numbering can still be read.
 //!
-//! The SVG is self-contained (two `<pattern>`s in `<defs>` for the hatches, ids prefixed
-//! `sg-`) and its elements carry classes for styling and tests: `region` (with `data-label`),
-//! `region-label`, `edge-line`, `boundary divergent|convergent|partial|seek|avoidance|outline`,
-//! `edge-label`, `band-label`, `part-edge`, `part-edge-label`, `part-vertex-label`, `cof`; on
+//! No two texts of a picture overlap (the layout measures text with the glyph advances of the
+//! font it names first, DejaVu Sans, embedded in the crate: [`fonts`]).
+//!
+//! [`svg_to_png`] turns any of these SVGs into PNG bytes in-process (`resvg`), with the
+//! embedded font, so text renders the same on any machine. [`simulation::simulation_svg`] draws
+//! one simulated move from plain data (no dependency on the physics crate); [`poses`] the
+//! stable poses of a 3-D part.
+//!
+//! The SVG is self-contained (`<pattern>`s in `<defs>` for the hatches, ids prefixed `sg-`)
+//! and its elements carry classes for styling and tests: `region` (with `data-label`),
+//! `region-label` (with `data-label` and `data-anchor`, the label's point in diagram
+//! coordinates `delta phi`), `region-label callout`, `leader` (with `data-label` and
+//! `data-anchor`, where its line ends) holding `leader-line` and `leader-anchor`, `frame`,
+//! `edge-line`, `boundary divergent|convergent|partial|seek|avoidance|outline`,
+//! `edge-label`, `band-label`, `part-edge` (`part-edge hull-only` over a notch),
+//! `part-edge-label`, `part-vertex-label`, `part-inner-label`, `input-outline`, `cof`; on
 //! squeezing diagrams also `axis-right`, `axis-top`, `edge-extension`, `grasp-sketch` (with
 //! `data-label`), `finger` (with `data-plane`), `contact` (with `data-feature`,
 //! `data-plane`), `sketch-label` and `empty-note`; with untouchable edges
 //! ([`Options::avoid`], [`diagram_svg_with`]) also `untouchable-edge` (with `data-edge`) and
 //! `untouchable-legend`.
+//!
+//! The modules, each drawing one thing (none imports from a module that imports it): `frame`
+//! (the figure's geometry), `style`, `palette`, [`fonts`], `draw` (SVG primitives), `names`
+//! (what is read from the core's types for text), `layout` (label fitting, spreading,
+//! placing), `outline`, `axes`, `regions` (fills and boundaries), `labels`, `part_panel`,
+//! `sketches`, `legend`, `figure` (the whole picture, [`diagram_svg`]), `shrunk`
+//! ([`guaranteed_svg`]), `simplify` (huge parts), [`png`], [`simulation`], [`poses`].
 //!
 //! # Example
 //!
@@ -108,6 +135,7 @@ pub use png::{svg_to_png, RenderError};
 pub use shrunk::{guaranteed_svg, guaranteed_svg_with, guaranteed_svg_with_caption};
 /// Parts with more vertices than this are drawn simplified (see the crate docs).
 pub use simplify::HUGE as SIMPLIFY_ABOVE;
+pub use simulation::{simulation_svg, SimSnapshot, Simulation};
 
 #[cfg(test)]
 mod tests;

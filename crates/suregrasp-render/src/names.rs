@@ -4,9 +4,12 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! assert_eq!(label_name(Label::Edge { edge: 1 }), "e2");
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::grasp::squeeze_grasp(&tri));
+//! assert!(svg.contains("data-label=\"(e1,V3)\"") && svg.contains("data-label=\"(V3,e1)\""));
 //! ```
 
 use suregrasp_core::contact_pairs::Feature;

@@ -4,9 +4,14 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let g = part_panel(part, &palette.edges, &stable, labelled, &avoid, [x, y, w, h]);
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! assert_eq!(svg.matches("class=\"part-vertex-label\"").count(), 3);
+//! assert_eq!(svg.matches("class=\"part-edge-label\"").count(), 3);
+//! assert!(svg.contains("input #2") && svg.contains("class=\"cof\""));
 //! ```
 
 use std::collections::HashSet;

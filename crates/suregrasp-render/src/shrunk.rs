@@ -7,6 +7,19 @@
 //! and boundaries beneath it at low opacity (class `nominal`), the chosen move (class `chosen`:
 //! a dot and the rectangle `delta +- ud`, `phi +- uphi`, repeated across the phi seam and clipped
 //! to the plot), and legend rows explaining both (class `uncertainty-legend`).
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{diagram::DiagramKind, part::Part, push::push_stability};
+//! use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let u = Uncertainty { phi: 3.0, ..Uncertainty::exact(0.25) };
+//! let g = guaranteed(&tri, DiagramKind::PushStability, &u);
+//! let svg = suregrasp_render::guaranteed_svg(&tri, &push_stability(&tri), &g, Some(([90.0, 0.0], [0.0, 3.0])));
+//! assert!(svg.contains("class=\"nominal\"") && svg.contains("class=\"uncertainty-rectangle\""));
+//! ```
 
 use svg::node::element::{Circle, Group, Path, Rectangle, Title};
 

@@ -18,6 +18,19 @@
 //!
 //! The drawing says so in a note under the title. Parts up to [`HUGE`] vertices are drawn
 //! exactly as before.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{part::Part, push::push_stability};
+//! let pts: Vec<[f64; 2]> = (0..2500)
+//!     .map(|k| { let a = k as f64 * std::f64::consts::TAU / 2500.0; [3.0 * a.cos(), 2.0 * a.sin()] })
+//!     .collect();
+//! let (p, _) = Part::new("ellipse", &pts, None, 0.3).unwrap();
+//! let svg = suregrasp_render::diagram_svg(&p, &push_stability(&p));
+//! assert!(svg.contains("class=\"simplified-note\""));
+//! assert!(svg.len() < 2_000_000);
+//! ```
 
 /// Parts with more vertices than this get simplified drawings.
 pub const HUGE: usize = 2000;

@@ -5,9 +5,13 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! let (g, bottom) = sketches(part, diagram, &palette, &avoid, [x, top, width]);
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::grasp::squeeze_grasp(&tri));
+//! assert_eq!(svg.matches("class=\"grasp-sketch\"").count(), 2);
+//! assert!(svg.contains("class=\"grasp-sketch\" data-label=\"(e1,V3)\""));
 //! ```
 
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Title};

@@ -3,9 +3,12 @@
 //!
 //! # Example
 //!
-//! ```ignore
-//! // (crate-private)
-//! assert_eq!(num(12.3456), "12.35");
+//! ```
+//! use suregrasp_core::part::Part;
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let svg = suregrasp_render::diagram_svg(&tri, &suregrasp_core::push::push_stability(&tri));
+//! assert!(svg.contains("font-family=\"DejaVu Sans, Arial, sans-serif\""));
 //! ```
 
 use crate::fonts::{self, Weight};

@@ -1,4 +1,24 @@
 //! The plain data a simulation picture is drawn from: no dependency on the physics crate.
+//! The picture draws at most [`MAX_POSES`] of the snapshots, always the first and the last.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
+//! let snap = |t: f64, y: f64| SimSnapshot {
+//!     time_s: t,
+//!     outline: vec![[0.0, y], [30.0, y], [0.0, y + 20.0]],
+//!     cof: [10.0, y + 7.0],
+//!     fingers: vec![Some([[-10.0, y], [40.0, y]])],
+//! };
+//! let sim = Simulation {
+//!     title: "push".to_string(),
+//!     snapshots: vec![snap(0.0, 0.0), snap(1.0, 15.0), snap(2.0, 30.0)],
+//!     motion: vec![[0.0, 1.0]],
+//! };
+//! let svg = simulation_svg(&sim);
+//! assert_eq!(svg.matches("class=\"pose\"").count(), 3);
+//! ```
 
 /// One moment of a simulated move, in the table frame (millimetres, y up).
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -1,5 +1,24 @@
 //! The legend of a simulation picture: the numbered poses with their times, the fingers, the
 //! arrows and paths.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
+//! let snap = |t: f64, y: f64| SimSnapshot {
+//!     time_s: t,
+//!     outline: vec![[0.0, y], [30.0, y], [0.0, y + 20.0]],
+//!     cof: [10.0, y + 7.0],
+//!     fingers: vec![Some([[-10.0, y], [40.0, y]])],
+//! };
+//! let sim = Simulation {
+//!     title: "push".to_string(),
+//!     snapshots: vec![snap(0.0, 0.0), snap(1.0, 15.0), snap(2.0, 30.0)],
+//!     motion: vec![[0.0, 1.0]],
+//! };
+//! let svg = simulation_svg(&sim);
+//! assert!(svg.contains("t = 1.00 s") && svg.contains("finger 1 (its face; plane #1)"));
+//! ```
 
 use svg::node::element::{Group, Path, Rectangle};
 

@@ -1,6 +1,26 @@
 //! The marks of a simulation picture: the paths of the COF and of each finger face, the poses
 //! (outline, fingers, COF) fading from pale to dark, the arrows of the fingers' motion, the
 //! pose numbers, and the arrowhead markers they use.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
+//! let snap = |t: f64, y: f64| SimSnapshot {
+//!     time_s: t,
+//!     outline: vec![[0.0, y], [30.0, y], [0.0, y + 20.0]],
+//!     cof: [10.0, y + 7.0],
+//!     fingers: vec![Some([[-10.0, y], [40.0, y]])],
+//! };
+//! let sim = Simulation {
+//!     title: "push".to_string(),
+//!     snapshots: vec![snap(0.0, 0.0), snap(1.0, 15.0), snap(2.0, 30.0)],
+//!     motion: vec![[0.0, 1.0]],
+//! };
+//! let svg = simulation_svg(&sim);
+//! assert!(svg.contains("class=\"cof-path\"") && svg.contains("class=\"motion\" data-finger=\"1\""));
+//! assert!(svg.contains("<marker") && svg.contains("class=\"pose-number\""));
+//! ```
 
 use svg::node::element::{
     Circle, ClipPath, Definitions, Group, Line, Marker, Path, Polygon, Rectangle, Text, Title,

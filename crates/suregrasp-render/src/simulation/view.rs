@@ -1,5 +1,25 @@
 //! Where the world (millimetres of the table frame, y up) lands on the page, and what is
 //! drawn from that alone: the axes (grid, frame, ticks, numbers, titles) and the scale bar.
+//! Both axes have one scale (px per mm), chosen so the whole move fits.
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
+//! let snap = |t: f64, y: f64| SimSnapshot {
+//!     time_s: t,
+//!     outline: vec![[0.0, y], [30.0, y], [0.0, y + 20.0]],
+//!     cof: [10.0, y + 7.0],
+//!     fingers: vec![Some([[-10.0, y], [40.0, y]])],
+//! };
+//! let sim = Simulation {
+//!     title: "push".to_string(),
+//!     snapshots: vec![snap(0.0, 0.0), snap(1.0, 15.0), snap(2.0, 30.0)],
+//!     motion: vec![[0.0, 1.0]],
+//! };
+//! let svg = simulation_svg(&sim);
+//! assert!(svg.contains("x (mm, table frame)") && svg.contains("class=\"scale-bar\" data-mm="));
+//! ```
 
 use svg::node::element::{Group, Path, Rectangle};
 
