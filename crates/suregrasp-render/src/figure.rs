@@ -292,9 +292,16 @@ pub(crate) fn compose(
         );
     let doc = if n > simplify::HUGE {
         doc.add(
-            text(X0 - 90.0, 44.0, &simplify::note(n), SMALL_SIZE, "start")
-                .set("class", "simplified-note")
-                .set("fill", "#555555"),
+            // Under the plot (above it, squeezing diagrams have plane #2's delta axis).
+            text(
+                X0 - 90.0,
+                Y0 + PLOT_H + 52.0,
+                &simplify::note(n),
+                SMALL_SIZE,
+                "start",
+            )
+            .set("class", "simplified-note")
+            .set("fill", "#555555"),
         )
     } else {
         doc

@@ -133,12 +133,36 @@ pub(crate) fn plan_region_labels(
         let areas: Vec<f64> = polys.iter().map(|p| layout::area(p).abs()).collect();
         let largest = areas.iter().copied().fold(0.0, f64::max);
         for (pts, &area) in polys.iter().zip(&areas) {
-            let clear = sizes.iter().flat_map(|&size| {
-                [all_segs.as_slice(), boundary_segs.as_slice()]
+            // A label larger than the polygon's box cannot fit: those searches are skipped
+            // (this keeps many-sided parts, with thousands of slivers, fast).
+            let (bw, bh) = extent(pts);
+            let fits_box = |size: f64| {
+                let (w, h) = box_of(size);
+                w <= bw && h <= bh
+            };
+            // The lines near the polygon, found once for all the searches below.
+            let near = |segs: &[([f64; 2], [f64; 2])]| -> Vec<([f64; 2], [f64; 2])> {
+                let b = bbox(pts);
+                segs.iter()
+                    .filter(|(a, c)| {
+                        a[0].max(c[0]) >= b[0]
+                            && a[0].min(c[0]) <= b[2]
+                            && a[1].max(c[1]) >= b[1]
+                            && a[1].min(c[1]) <= b[3]
+                    })
+                    .copied()
+                    .collect()
+            };
+            let (near_all, near_boundaries) = (near(&all_segs), near(&boundary_segs));
+            let clear = sizes.iter().filter(|&&s| fits_box(s)).flat_map(|&size| {
+                [near_all.as_slice(), near_boundaries.as_slice()]
                     .into_iter()
                     .map(move |obstacles| (size, obstacles))
             });
-            let crossing = sizes.iter().map(|&size| (size, &[][..]));
+            let crossing = sizes
+                .iter()
+                .filter(|&&s| fits_box(s))
+                .map(|&size| (size, &[][..]));
             let spot = clear.chain(crossing).find_map(|(size, obstacles)| {
                 let (w, h) = box_of(size);
                 layout::label_spot(pts, obstacles, w, h)
@@ -162,7 +186,7 @@ pub(crate) fn plan_region_labels(
             }
             // The anchor: the point deepest inside the polygon, clear of the drawn lines if
             // there is room for a dot.
-            let anchor = layout::anchor_spot(pts, &all_segs, 6.0, 6.0)
+            let anchor = layout::anchor_spot(pts, &near_all, 6.0, 6.0)
                 .filter(|&(_, fit)| fit >= 1.0)
                 .or_else(|| layout::anchor_spot(pts, &[], 1.0, 1.0));
             let Some((anchor, _)) = anchor else { continue };
@@ -196,6 +220,24 @@ pub(crate) fn plan_region_labels(
         callouts,
         unplaced,
     }
+}
+
+/// A polygon's bounding box `[x0, y0, x1, y1]`.
+fn bbox(pts: &[[f64; 2]]) -> [f64; 4] {
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for p in pts {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    [x0, y0, x1, y1]
+}
+
+/// Width and height of a polygon's bounding box.
+fn extent(pts: &[[f64; 2]]) -> (f64, f64) {
+    let b = bbox(pts);
+    ((b[2] - b[0]).max(0.0), (b[3] - b[1]).max(0.0))
 }
 
 /// `(delta, phi)` of a screen point of the plot.

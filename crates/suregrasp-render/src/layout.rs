@@ -73,8 +73,8 @@ pub fn spread(desired: &[f64], gap: f64, lo: f64, hi: f64) -> Option<Vec<f64>> {
 /// The search is the "pole of inaccessibility" branch and bound (as in Mapbox's polylabel) in
 /// the max norm, in coordinates where the label is a unit square: the clearance is 1-Lipschitz
 /// there, so a square cell of half-size `s` can hold no point better than its centre's fit plus
-/// `s`; cells are split until none can beat the best by more than [`PRECISION`] (or
-/// [`MAX_CELLS`] were looked at). Hand-written rather than taken from the `polylabel` crate,
+/// `s`; cells are split until none can beat the best by more than [`PRECISION`] (or a
+/// budget of cells, [`MIN_CELLS`] to [`MAX_CELLS`] by the polygon's size, is spent). Hand-written rather than taken from the `polylabel` crate,
 /// which measures Euclidean distance to the outline only: here the label is a box, and drawn
 /// lines inside the polygon count too.
 pub fn label_spot(
@@ -179,12 +179,14 @@ fn spot(
         }
         x += size;
     }
+    // The cells looked at, fewer for polygons of many sides (each look measures every side).
+    let budget = (WORK / segs.len().max(1)).clamp(MIN_CELLS, MAX_CELLS);
     let mut looked = 0;
     while let Some(cell) = heap.pop() {
         if cell.fit > best.1 {
             best = (cell.c, cell.fit);
         }
-        if cell.bound - best.1 <= PRECISION || looked >= MAX_CELLS {
+        if cell.bound - best.1 <= PRECISION || looked >= budget {
             continue;
         }
         let h2 = cell.half / 2.0;
@@ -213,8 +215,11 @@ fn spot(
 
 /// How close to the best possible fit [`label_spot`] gets (in label half-sizes).
 pub const PRECISION: f64 = 0.02;
-/// The most cells [`label_spot`] looks at for one label.
+/// The most cells [`label_spot`] looks at for one label, and the fewest (a polygon of many
+/// sides gets fewer: at most [`WORK`] segment distances are measured, beyond the first cells).
 pub const MAX_CELLS: usize = 4000;
+pub const MIN_CELLS: usize = 200;
+pub const WORK: usize = 200_000;
 
 /// A cell of the search: centre, half-size, fit at the centre and the best fit it may hold.
 struct Cell {

@@ -63,7 +63,7 @@
 //! Nothing is rasterised or sampled.
 //!
 //! Parts with more than 2000 vertices are drawn simplified, within 0.05 px, and say so in a note
-//! under the title (see the `simplify` module); the analysis and the JSON are never simplified.
+//! under the plot (see the `simplify` module); the analysis and the JSON are never simplified.
 //!
 //! Parts with more than 24 edges get no per-feature labels (they would overlap); only `e1` and
 //! `V1` are named in the part drawing, so the numbering can still be read.

@@ -16,7 +16,7 @@
 //! * regions of one fill are drawn as one path, without tooltips (regions do not overlap, so
 //!   the union draws the same; no pointer can find a sub-pixel region).
 //!
-//! The drawing says so in a note under the title. Parts up to [`HUGE`] vertices are drawn
+//! The drawing says so in a note under the plot. Parts up to [`HUGE`] vertices are drawn
 //! exactly as before.
 //!
 //! # Example
