@@ -198,7 +198,7 @@ fn sketch(part: &Part, outline: &Outline, gr: &Grasp, avoid: &[usize], cell: [f6
         .map(|t| text_width(t, CONTACT_LABEL_SIZE))
         .fold(0.0, f64::max);
     let (fx0, fx1) = (x + 8.0 + name_w + 3.0, x + w - 6.0 - 14.0);
-    let (ay0, ay1) = (y + 22.0 + FINGER_W, y + h - 15.0 - FINGER_W);
+    let (ay0, ay1) = (y + 22.0 + FINGER_W, y + h - 17.0 - FINGER_W);
     let s = (0.8 * (fx1 - fx0) / (u1 - u0).max(1e-300)).min((ay1 - ay0) / (v1 - v0).max(1e-300));
     let (cx, cy) = (0.5 * (fx0 + fx1), 0.5 * (ay0 + ay1));
     let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));

@@ -169,6 +169,20 @@ fn no_two_texts_overlap() {
         let doc = diagram_svg_with(&bracket, &d, opts);
         docs.push((format!("bracket {}", d.kind.name()), doc));
     }
+    // A many-sided part (no per-feature labels but e1's) and a part with 12 edges (callouts,
+    // patterned colours, crowded part labels).
+    for (n, what) in [(60usize, "60-gon"), (12, "12-gon")] {
+        let pts: Vec<[f64; 2]> = (0..n)
+            .map(|k| {
+                let a = (360.0 / n as f64 * k as f64 + 1.0).to_radians();
+                [2.0 * a.cos(), a.sin()]
+            })
+            .collect();
+        let (p, _) = Part::new(what, &pts, None, 0.3).unwrap();
+        for d in all_diagrams(&p) {
+            docs.push((format!("{what} {}", d.kind.name()), diagram_svg(&p, &d)));
+        }
+    }
     let mut checked = 0;
     for (what, doc) in &docs {
         let bad = overlapping_texts(doc);
