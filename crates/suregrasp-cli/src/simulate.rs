@@ -3,20 +3,22 @@
 //! the `query` answer for the same motion (`squeeze` is located in the squeeze-grasp diagram,
 //! `offset` in offset-grasp, `offset2` in offset-grasp-plane2, `push-grasp` in push-grasp).
 
-use crate::commands::{bad, check_angle, check_mu, check_phi, load_part, same_file};
+use crate::commands::same_file;
 use crate::output::{write_file, Out};
-use crate::Motion;
+use crate::request::{bad, check_angle, check_mu, check_phi, load_part_and_cof};
 use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
-use suregrasp_core::diagram::{Diagram, DiagramKind, Location};
+use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::diagram::{Diagram, Location, Move};
+use suregrasp_core::motion::Motion;
 use suregrasp_core::part::Part;
-use suregrasp_core::report::{query, FeatureRef, QueryReport};
+use suregrasp_core::report::{FeatureRef, QueryReport};
 use suregrasp_render::simulation::{simulation_svg, SimSnapshot, Simulation};
-use suregrasp_sim::validate::{agrees, diagrams, outcome_name};
+use suregrasp_sim::validate::{agrees, outcome_name};
 use suregrasp_sim::{End, Friction, MoveResult, Settings, SimError, Touch, Trajectory};
 
 /// Table friction used when `--table-mu` is not given.
@@ -28,7 +30,7 @@ pub struct SimulateArgs {
     pub part: PathBuf,
     /// The motion: `push` (one finger), `squeeze` (both at once), `offset` (finger 1 first),
     /// `offset2` (finger 2 first), `push-grasp` (finger 1 pushes until settled, then squeeze).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = crate::motion_values())]
     pub motion: Motion,
     /// Plane orientation, degrees clockwise from e1 (any value; taken mod 360).
     #[arg(long, value_name = "DEG", allow_hyphen_values = true)]
@@ -49,17 +51,10 @@ pub struct SimulateArgs {
     /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
-}
-
-/// The simulation's motion for the CLI's.
-pub fn sim_motion(m: Motion) -> suregrasp_sim::Motion {
-    match m {
-        Motion::Push => suregrasp_sim::Motion::Push,
-        Motion::Squeeze => suregrasp_sim::Motion::Squeeze,
-        Motion::Offset => suregrasp_sim::Motion::Offset,
-        Motion::Offset2 => suregrasp_sim::Motion::Offset2,
-        Motion::PushGrasp => suregrasp_sim::Motion::PushGrasp,
-    }
+    /// Simulate with the COF at (X, Y) (inside the part) instead of the file's: one point of
+    /// a COF region, say. The prediction is the nominal analysis with the COF there.
+    #[arg(long, num_args = 2, value_names = ["X", "Y"], allow_hyphen_values = true)]
+    pub cof: Option<Vec<f64>>,
 }
 
 /// Validate a friction coefficient given on the command line.
@@ -101,17 +96,6 @@ struct SimOutcome {
     edge_error_deg: Option<f64>,
 }
 
-/// The diagram a motion's prediction comes from (as `query` picks it).
-pub fn predicting_diagram(m: suregrasp_sim::Motion) -> DiagramKind {
-    match m {
-        suregrasp_sim::Motion::Push => DiagramKind::PushStability,
-        suregrasp_sim::Motion::Squeeze => DiagramKind::SqueezeGrasp,
-        suregrasp_sim::Motion::Offset => DiagramKind::OffsetGrasp,
-        suregrasp_sim::Motion::Offset2 => DiagramKind::OffsetGraspPlane2,
-        suregrasp_sim::Motion::PushGrasp => DiagramKind::PushGrasp,
-    }
-}
-
 #[derive(Serialize)]
 struct SimReport<'a> {
     motion: &'static str,
@@ -137,8 +121,8 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     let delta = check_angle("--delta", a.delta)?;
     let mu = check_mu(a.mu)?;
     let table_mu = check_coefficient("--table-mu", a.table_mu)?.unwrap_or(DEFAULT_TABLE_MU);
-    let motion = sim_motion(a.motion);
-    let push = motion == suregrasp_sim::Motion::Push;
+    let motion = a.motion;
+    let push = motion == Motion::Push;
     if push && a.delay.is_some() {
         return Err(bad(
             "--delay applies only to two-finger motions (offset, offset2)".into(),
@@ -162,7 +146,23 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
             )));
         }
     }
-    let part = load_part(&a.part, mu)?;
+    let (file_part, region) = load_part_and_cof(&a.part, mu)?;
+    let part = match a.cof.as_deref() {
+        Some(&[x, y]) => file_part
+            .with_cof([x, y])
+            .map_err(|e| bad(format!("--cof {x} {y}: {}: {e}", a.part.display())))?,
+        _ => {
+            if !region.is_point() {
+                eprintln!(
+                    "warning: {}: the file's COF is a region ({region}); simulating with its centre ({}, {}): give --cof X Y for another point of it",
+                    a.part.display(),
+                    file_part.cof()[0],
+                    file_part.cof()[1]
+                );
+            }
+            file_part
+        }
+    };
     let settings = Settings::default();
     let t0 = Instant::now();
     let r = suregrasp_sim::simulate(
@@ -181,12 +181,11 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
     )
     .map_err(sim_error)?;
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let kind = predicting_diagram(motion);
-    let diagram: Diagram = diagrams(&part)
-        .into_iter()
-        .find(|d| d.kind == kind)
-        .expect("every kind is computed");
-    let mut prediction = query(&part, &diagram, motion.name(), phi, delta);
+    // The prediction: the query answer for the same move (the nominal analysis).
+    let analysis =
+        Analysis::new(&part, &Spec::nominal(&part)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let diagram: Diagram = analysis.diagram(motion.diagram_kind());
+    let mut prediction = analysis.query(motion, Move { delta, phi });
     // Both repeat the question as given (phi was reduced modulo 360 only for computing).
     prediction.phi = a.phi;
     let label = match diagram.locate(delta, phi) {
@@ -198,9 +197,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
         phi: a.phi,
         delta,
         delay_mm: match motion {
-            suregrasp_sim::Motion::Offset | suregrasp_sim::Motion::Offset2 => {
-                Some(a.delay.unwrap_or(0.0))
-            }
+            Motion::Offset | Motion::Offset2 => Some(a.delay.unwrap_or(0.0)),
             _ => None,
         },
         mu: part.mu(),
@@ -228,13 +225,7 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
 }
 
 /// The picture of the move: [`simulation_picture`] drawn by `suregrasp_render::simulation`.
-pub fn snapshots_svg(
-    part: &Part,
-    r: &MoveResult,
-    motion: suregrasp_sim::Motion,
-    phi: f64,
-    delta: f64,
-) -> String {
+pub fn snapshots_svg(part: &Part, r: &MoveResult, motion: Motion, phi: f64, delta: f64) -> String {
     simulation_svg(&simulation_picture(part, r, motion, phi, delta))
 }
 
@@ -250,7 +241,7 @@ pub fn snapshots_svg(
 pub fn simulation_picture(
     part: &Part,
     r: &MoveResult,
-    motion: suregrasp_sim::Motion,
+    motion: Motion,
     phi: f64,
     delta: f64,
 ) -> Simulation {

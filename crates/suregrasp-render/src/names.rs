@@ -12,8 +12,8 @@
 //! assert!(svg.contains("data-label=\"(e1,V3)\"") && svg.contains("data-label=\"(V3,e1)\""));
 //! ```
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Label, LabelledRegion};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
 
 /// The part's name, or `part` when it has none.
@@ -64,5 +64,5 @@ pub(crate) fn visible(r: &LabelledRegion) -> bool {
 /// The orientation a region's moves end in, degrees (`None` when the part rolls or wedges).
 /// The one place that reads `LabelledRegion::final_phi`.
 pub(crate) fn final_phi(r: &LabelledRegion) -> Option<f64> {
-    r.final_phi.is_finite().then_some(r.final_phi)
+    r.final_phi.filter(|p| p.is_finite())
 }

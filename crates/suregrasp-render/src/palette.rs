@@ -17,8 +17,8 @@
 //! assert!(svg.contains("id=\"sg-fill-8\"") && svg.contains("fill=\"url(#sg-fill-9)\""));
 //! ```
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Boundary, BoundaryKind, Label};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
 use suregrasp_core::squeeze::seek_avoidance;
 

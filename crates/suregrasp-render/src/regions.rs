@@ -21,7 +21,7 @@ use suregrasp_core::part::Part;
 
 use crate::draw::{polygon_d, polyline_d, segment_d};
 use crate::frame::{screen, x_of, y_of};
-use crate::names::{feature_name, label_name};
+use crate::names::{feature_name, final_phi, label_name};
 use crate::palette::Palette;
 use crate::simplify;
 use crate::style::{num, EDGE_LINE_DOTS, MAX_LABELLED_FEATURES, SEEK_DASH};
@@ -69,7 +69,7 @@ pub(crate) fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Grou
                         "e{}: the push ends with e{} (input vertices #{i}-#{j}) flat on the plane, φ = {:.2}°",
                         edge + 1,
                         edge + 1,
-                        r.final_phi
+                        final_phi(r).unwrap_or(f64::NAN)
                     ),
                 )
             }
@@ -95,7 +95,7 @@ pub(crate) fn regions(part: &Part, diagram: &Diagram, palette: &Palette) -> Grou
                         label_name(r.label),
                         feature_name(plane1),
                         feature_name(plane2),
-                        r.final_phi
+                        final_phi(r).unwrap_or(f64::NAN)
                     ),
                 )
             }

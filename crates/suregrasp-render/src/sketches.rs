@@ -16,8 +16,8 @@
 
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Title};
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Diagram, Label};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::numeric::rotate_cw;
 use suregrasp_core::part::Part;
 

@@ -12,7 +12,7 @@ use suregrasp_core::diagram::{DiagramKind, Label, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::push::push_stability;
 use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
-use suregrasp_core::{contact_pairs::Feature, grasp};
+use suregrasp_core::{feature::Feature, grasp};
 use suregrasp_render::{
     diagram_svg, diagram_svg_with, guaranteed_svg_with, svg_to_png, DrawOptions, Options,
 };

@@ -7,11 +7,17 @@ use proptest::prelude::*;
 use rand::rngs::StdRng;
 use rand::Rng;
 use std::ops::Range;
-use suregrasp_core::contact_pairs::Feature as CoreFeature;
+use suregrasp_core::analysis::{Analysis, Spec};
+use suregrasp_core::diagram::DiagramKind;
 use suregrasp_core::diagram::{Diagram, Label};
+use suregrasp_core::feature::Feature as CoreFeature;
 use suregrasp_core::part::Part;
+use suregrasp_core::plan::{NoSuchEdge, Plan};
 use suregrasp_core::uncertainty::Uncertainty;
-use suregrasp_oracle::squeeze::{Feature, SqueezeResult};
+use suregrasp_oracle::squeeze::{
+    simulate_squeeze, squeeze_from, Delay, Feature, Plane, SqueezeResult,
+};
+use suregrasp_oracle::{push_for, Pushed};
 
 /// Random convex parts: the hull of `vertices` random points in `[-2, 2] x [-1, 1]`, area
 /// above 0.1, COF at the centroid, friction drawn from `mu`.
@@ -77,7 +83,8 @@ pub fn feature(f: CoreFeature) -> Feature {
 
 /// `true` when the oracle's squeeze outcome is the region's label (and, for a grasp, its final
 /// phi).
-pub fn agrees(label: Label, final_phi: f64, got: SqueezeResult) -> bool {
+pub fn agrees(label: Label, final_phi: Option<f64>, got: SqueezeResult) -> bool {
+    let final_phi = final_phi.unwrap_or(f64::NAN);
     match (label, got) {
         (
             Label::Grasp { plane1, plane2 },
@@ -149,4 +156,65 @@ pub fn point_in_region(d: &Diagram, r: usize, rng: &mut StdRng) -> Option<(f64, 
     let delta = t.d0 + rng.random::<f64>() * (t.d1 - t.d0);
     let phi = t.lo(delta) + rng.random::<f64>() * (t.hi(delta) - t.lo(delta));
     Some((delta, phi.rem_euclid(360.0)))
+}
+
+/// The plan of `part` under `u` (the request API, spelled short for the tests).
+pub fn plan_under(part: &Part, u: &Uncertainty) -> Plan {
+    Analysis::new(part, &Spec::under(*u)).unwrap().plan()
+}
+
+/// The plan of `part` under `u` with the edges `avoid` (0-based) untouchable.
+pub fn plan_with(part: &Part, u: &Uncertainty, avoid: &[usize]) -> Result<Plan, NoSuchEdge> {
+    match Analysis::new(
+        part,
+        &Spec {
+            avoid: avoid.to_vec(),
+            ..Spec::under(*u)
+        },
+    ) {
+        Ok(a) => Ok(a.plan()),
+        Err(suregrasp_core::analysis::SpecError::NoSuchEdge(e)) => Err(e),
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// Every execution of the move `(delta, phi)` at friction `mu` with the COF at `c` that `kind`
+/// promises (which plane first, delays from none to until settled), and its outcome.
+pub fn executions(
+    kind: DiagramKind,
+    part: &Part,
+    c: [f64; 2],
+    mu: f64,
+    delta: f64,
+    phi: f64,
+    rng: &mut StdRng,
+) -> Vec<(Plane, Option<Delay>, SqueezeResult)> {
+    let v = part.vertices();
+    let firsts: &[Plane] = match kind {
+        DiagramKind::OffsetGrasp => &[Plane::One],
+        DiagramKind::OffsetGraspPlane2 => &[Plane::Two],
+        DiagramKind::SqueezeGrasp => &[Plane::One, Plane::Two],
+        DiagramKind::PushGrasp => &[],
+        _ => return vec![(Plane::One, None, squeeze_from(v, mu, phi))],
+    };
+    let mut runs: Vec<(Plane, Delay)> = Vec::new();
+    if kind == DiagramKind::PushGrasp {
+        runs.push((Plane::One, Delay::UntilSettled));
+    }
+    for &f in firsts {
+        let (p, d) = match f {
+            Plane::One => (phi, delta),
+            Plane::Two => ((phi + 180.0).rem_euclid(360.0), 180.0 - delta),
+        };
+        let whole = match push_for(v, c, mu, p, d, f64::INFINITY) {
+            Pushed::Settled { rotation_deg, .. } => rotation_deg.abs(),
+            _ => 360.0,
+        };
+        runs.push((f, Delay::Rotation(0.0)));
+        runs.push((f, Delay::Rotation(rng.random::<f64>() * whole)));
+        runs.push((f, Delay::UntilSettled));
+    }
+    runs.into_iter()
+        .map(|(f, d)| (f, Some(d), simulate_squeeze(v, c, mu, phi, delta, f, d)))
+        .collect()
 }

@@ -9,8 +9,8 @@ mod untouchable;
 
 use std::collections::HashSet;
 
-use suregrasp_core::contact_pairs::Feature;
 use suregrasp_core::diagram::{Boundary, BoundaryKind, Diagram, DiagramKind, Label};
+use suregrasp_core::feature::Feature;
 use suregrasp_core::part::Part;
 
 use crate::frame::{
