@@ -4,7 +4,7 @@
 
 use crate::documents::{diagram_documents, plan_document, query_line};
 use crate::examples::EXAMPLES;
-use crate::output::{resolve, write_set, Dest, Out, OutFile};
+use crate::output::{add_pngs, png_of, resolve, write_set, Dest, Out, OutFile};
 use crate::request::{self, bad, check_angle, check_phi, check_uncertainty_flags};
 use crate::{DemoArgs, DiagramArgs, PartsArgs, PlanArgs, QueryArgs};
 use anyhow::{anyhow, Context, Result};
@@ -43,29 +43,42 @@ fn not_the_part(flag: &str, out: &Path, part: &Path) -> Result<()> {
     Ok(())
 }
 
-/// `suregrasp diagram KIND PART [SPEC] [--svg FILE] [--json FILE]`.
-pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
-    check_uncertainty_flags(&a.spec.u)?;
-    if let (Some(s), Some(j)) = (&a.svg, &a.json) {
-        if s == j || same_file(s, j) {
-            return Err(bad(format!(
-                "--svg and --json name the same file: {}",
-                s.display()
-            )));
+/// Refuse two output flags naming one file (`--svg` and `--png`, say).
+pub(crate) fn distinct_outputs(outputs: &[(&str, &Option<PathBuf>)]) -> Result<()> {
+    for (i, (fa, a)) in outputs.iter().enumerate() {
+        for (fb, b) in &outputs[i + 1..] {
+            if let (Some(a), Some(b)) = (a, b) {
+                let resolved = |p: &Path| resolve(p, Dest::Named).ok();
+                if a == b || same_file(a, b) || resolved(a).is_some_and(|r| Some(r) == resolved(b))
+                {
+                    return Err(bad(format!(
+                        "{fa} and {fb} name the same file: {}",
+                        a.display()
+                    )));
+                }
+            }
         }
     }
-    for (flag, p) in [("--svg", &a.svg), ("--json", &a.json)] {
+    Ok(())
+}
+
+/// `suregrasp diagram KIND PART [SPEC] [--svg FILE] [--png FILE] [--json FILE]`.
+pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
+    check_uncertainty_flags(&a.spec.u)?;
+    let outputs = [("--svg", &a.svg), ("--png", &a.png), ("--json", &a.json)];
+    distinct_outputs(&outputs)?;
+    for (flag, p) in outputs {
         if let Some(p) = p {
             not_the_part(flag, p, &a.part)?;
         }
     }
     let analysis = request::analysis(&a.part, &a.spec)?;
     // Refused destinations fail before the computation; write_set checks again.
-    for p in [&a.svg, &a.json].into_iter().flatten() {
+    for p in outputs.iter().filter_map(|(_, p)| p.as_ref()) {
         resolve(p, Dest::Named)?;
     }
     let diagram = analysis.diagram(a.kind);
-    if a.svg.is_none() && a.json.is_none() {
+    if outputs.iter().all(|(_, p)| p.is_none()) {
         for line in crate::text::summary(&analysis, &diagram) {
             out.line(&line)?;
         }
@@ -77,9 +90,13 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
         .uncertain()
         .then(|| analysis.nominal().diagram(a.kind));
     let (svg, json) = diagram_documents(&analysis, &diagram, nominal.as_ref(), None)?;
+    let png = a.png.as_ref().map(|p| png_of(&svg, p)).transpose()?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push(OutFile::named(p, svg));
+    }
+    if let (Some(p), Some(png)) = (&a.png, png) {
+        files.push(OutFile::named(p, png));
     }
     if let Some(p) = &a.json {
         files.push(OutFile::named(p, json));
@@ -152,6 +169,11 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             lines: m.lines,
         });
     }
+    if a.png {
+        for p in &mut planned {
+            add_pngs(&mut p.files)?;
+        }
+    }
     publish(planned, out)
 }
 
@@ -203,7 +225,11 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         json: a.json.clone(),
         ..Files::all(analysis.part().name())
     };
-    publish(vec![plan_part(&analysis, &a.out, &files)?], out)
+    let mut planned = plan_part(&analysis, &a.out, &files)?;
+    if a.png {
+        add_pngs(&mut planned.files)?;
+    }
+    publish(vec![planned], out)
 }
 
 /// `plan MESH`: every stable pose planned (its six diagrams, the poses' drawing and JSON, the
@@ -218,7 +244,11 @@ fn plan_mesh(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
-    let m = crate::meshes::plan_mesh(&a.part, &a.mesh, &a.spec, &a.out, a.json.as_deref(), true)?;
+    let mut m =
+        crate::meshes::plan_mesh(&a.part, &a.mesh, &a.spec, &a.out, a.json.as_deref(), true)?;
+    if a.png {
+        add_pngs(&mut m.files)?;
+    }
     publish(
         vec![Planned {
             header: None,

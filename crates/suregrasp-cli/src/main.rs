@@ -154,6 +154,9 @@ pub struct DiagramArgs {
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the diagram as PNG to FILE (the SVG's picture at its size, drawn in-process).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
     /// Write the diagram as JSON (schema suregrasp/1) to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -190,6 +193,9 @@ pub struct PlanArgs {
     /// "kind": "plan"; for a mesh "kind": "mesh-plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
     #[command(flatten)]
     pub mesh: meshes::MeshArgs,
 }
@@ -199,6 +205,9 @@ pub struct DemoArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
     pub out: PathBuf,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
 }
 
 #[derive(Args, Debug)]

@@ -4,7 +4,7 @@
 //! uncertainty (`suregrasp_mesh::plan`).
 
 use crate::documents::diagram_documents;
-use crate::output::{write_set, Out, OutFile};
+use crate::output::{png_of, write_set, Out, OutFile};
 use crate::request::check_cof_radius;
 use crate::request::{bad, check_uncertainty_flags};
 use crate::{SpecArgs, UncertaintyArgs};
@@ -45,7 +45,7 @@ impl MeshArgs {
     }
 }
 
-/// `suregrasp poses MESH [--unit U] [--com X Y Z] [--json FILE] [--svg FILE]`.
+/// `suregrasp poses MESH [--unit U] [--com X Y Z] [--json FILE] [--svg FILE] [--png FILE]`.
 #[derive(Args, Debug)]
 pub struct PosesArgs {
     /// The mesh (STL, binary or ASCII, or OBJ).
@@ -59,6 +59,9 @@ pub struct PosesArgs {
     /// outline) as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the poses' drawing as PNG to FILE (drawn in-process at the SVG's size).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
 }
 
 /// The table friction bound when `--table-mu` is not given.
@@ -250,14 +253,23 @@ fn poses_only(l: &Loaded) -> Result<Vec<PosePlan>> {
 
 /// `suregrasp poses MESH ...`.
 pub fn poses(a: &PosesArgs, out: &mut Out) -> Result<ExitCode> {
+    let outputs = [("--json", &a.json), ("--svg", &a.svg), ("--png", &a.png)];
+    crate::commands::distinct_outputs(&outputs)?;
     let l = load(&a.mesh, &a.m)?;
     let plans = poses_only(&l)?;
     let mut files = Vec::new();
     if let Some(p) = &a.json {
         files.push(OutFile::named(p, mesh_json(&l, &plans, None, false)?));
     }
-    if let Some(p) = &a.svg {
-        files.push(OutFile::named(p, poses_svg(&l, &plans)));
+    if a.svg.is_some() || a.png.is_some() {
+        let svg = poses_svg(&l, &plans);
+        let png = a.png.as_ref().map(|p| png_of(&svg, p)).transpose()?;
+        if let Some(p) = &a.svg {
+            files.push(OutFile::named(p, svg));
+        }
+        if let (Some(p), Some(png)) = (&a.png, png) {
+            files.push(OutFile::named(p, png));
+        }
     }
     let wrote: Vec<String> = files
         .iter()

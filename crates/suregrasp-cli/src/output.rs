@@ -54,28 +54,54 @@ pub enum Dest {
     Derived,
 }
 
-/// One file to write.
+/// One file to write: text (SVG, JSON) or bytes (PNG).
 pub struct OutFile {
     pub path: PathBuf,
-    pub contents: String,
+    pub contents: Vec<u8>,
     pub dest: Dest,
 }
 
 impl OutFile {
-    pub fn named(path: &Path, contents: String) -> OutFile {
+    pub fn named(path: &Path, contents: impl Into<Vec<u8>>) -> OutFile {
         OutFile {
             path: path.to_path_buf(),
-            contents,
+            contents: contents.into(),
             dest: Dest::Named,
         }
     }
-    pub fn derived(path: PathBuf, contents: String) -> OutFile {
+    pub fn derived(path: PathBuf, contents: impl Into<Vec<u8>>) -> OutFile {
         OutFile {
             path,
-            contents,
+            contents: contents.into(),
             dest: Dest::Derived,
         }
     }
+}
+
+/// `svg` drawn as PNG bytes at its own size (one pixel per SVG pixel), in-process with the
+/// render crate's embedded font; `path` names the PNG in the error.
+pub fn png_of(svg: &str, path: &Path) -> Result<Vec<u8>> {
+    suregrasp_render::svg_to_png(svg, 1.0)
+        .map_err(|e| anyhow!("cannot draw {} as PNG: {e}", path.display()))
+}
+
+/// For every derived `NAME.svg` of `files`, its picture as a derived `NAME.png` right after it
+/// (`plan --png`, `demo --png`): part of the same set, so published with it or not at all.
+pub fn add_pngs(files: &mut Vec<OutFile>) -> Result<()> {
+    let mut all = Vec::with_capacity(files.len() * 2);
+    for f in files.drain(..) {
+        let png = if f.dest == Dest::Derived && f.path.extension().is_some_and(|e| e == "svg") {
+            let path = f.path.with_extension("png");
+            let svg = std::str::from_utf8(&f.contents).context("an SVG that is not UTF-8")?;
+            Some(OutFile::derived(path.clone(), png_of(svg, &path)?))
+        } else {
+            None
+        };
+        all.push(f);
+        all.extend(png);
+    }
+    *files = all;
+    Ok(())
 }
 
 /// What is at a path, in words, when it is not something we may replace.
@@ -159,7 +185,7 @@ fn real_parent(path: &Path) -> Result<PathBuf> {
 }
 
 /// Write one user-named file (see the module docs).
-pub fn write_file(path: &Path, contents: String) -> Result<()> {
+pub fn write_file(path: &Path, contents: impl Into<Vec<u8>>) -> Result<()> {
     write_set(vec![OutFile::named(path, contents)])
 }
 
@@ -260,9 +286,9 @@ pub fn write_set(files: Vec<OutFile>) -> Result<()> {
 }
 
 /// Create `path` (new) with `contents`, with the permission bits of `like` if that exists.
-fn write_new(path: &Path, contents: &str, like: &Path) -> io::Result<()> {
+fn write_new(path: &Path, contents: &[u8], like: &Path) -> io::Result<()> {
     let mut f = OpenOptions::new().write(true).create_new(true).open(path)?;
-    f.write_all(contents.as_bytes())?;
+    f.write_all(contents)?;
     if let Ok(meta) = fs::metadata(like) {
         f.set_permissions(meta.permissions())?;
     }
@@ -330,8 +356,8 @@ mod tests {
         let a = dir.path().join("a.txt");
         fs::write(&a, "old").unwrap();
         write_set(vec![
-            OutFile::derived(a.clone(), "new a".into()),
-            OutFile::derived(dir.path().join("b.txt"), "new b".into()),
+            OutFile::derived(a.clone(), "new a"),
+            OutFile::derived(dir.path().join("b.txt"), "new b"),
         ])
         .unwrap();
         assert_eq!(fs::read_to_string(&a).unwrap(), "new a");
@@ -351,10 +377,10 @@ mod tests {
         fs::write(&target, "old").unwrap();
         let link = dir.path().join("link.txt");
         std::os::unix::fs::symlink("target.txt", &link).unwrap();
-        let e = write_set(vec![OutFile::derived(link.clone(), "x".into())]).unwrap_err();
+        let e = write_set(vec![OutFile::derived(link.clone(), "x")]).unwrap_err();
         assert!(format!("{e:#}").contains("symbolic link"), "{e:#}");
         assert_eq!(fs::read_to_string(&target).unwrap(), "old");
-        write_file(&link, "new".into()).unwrap();
+        write_file(&link, "new").unwrap();
         assert!(fs::symlink_metadata(&link)
             .unwrap()
             .file_type()
@@ -367,8 +393,8 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let a = dir.path().join("a.txt");
         let e = write_set(vec![
-            OutFile::named(&a, "1".into()),
-            OutFile::named(&dir.path().join(".").join("a.txt"), "2".into()),
+            OutFile::named(&a, "1"),
+            OutFile::named(&dir.path().join(".").join("a.txt"), "2"),
         ])
         .unwrap_err();
         assert!(format!("{e:#}").contains("same file"), "{e:#}");

@@ -3,8 +3,8 @@
 //! the `query` answer for the same motion (`squeeze` is located in the squeeze-grasp diagram,
 //! `offset` in offset-grasp, `offset2` in offset-grasp-plane2, `push-grasp` in push-grasp).
 
-use crate::commands::same_file;
-use crate::output::{write_file, Out};
+use crate::commands::{distinct_outputs, same_file};
+use crate::output::{png_of, resolve, write_set, Dest, Out, OutFile};
 use crate::request::{bad, check_angle, check_mu, check_phi, load_part_and_cof};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -51,6 +51,9 @@ pub struct SimulateArgs {
     /// Write snapshots of the part and finger(s) over the motion as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the same picture as PNG to FILE (drawn in-process at the SVG's size).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
     /// Simulate with the COF at (X, Y) (inside the part) instead of the file's: one point of
     /// a COF region, say. The prediction is the nominal analysis with the COF there.
     #[arg(long, num_args = 2, value_names = ["X", "Y"], allow_hyphen_values = true)]
@@ -138,12 +141,18 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
             }
         )));
     }
-    if let Some(p) = &a.svg {
-        if same_file(p, &a.part) {
-            return Err(bad(format!(
-                "--svg {}: that is the part file; refusing to overwrite it",
-                p.display()
-            )));
+    let outputs = [("--svg", &a.svg), ("--png", &a.png)];
+    distinct_outputs(&outputs)?;
+    for (flag, p) in outputs {
+        if let Some(p) = p {
+            if same_file(p, &a.part) {
+                return Err(bad(format!(
+                    "{flag} {}: that is the part file; refusing to overwrite it",
+                    p.display()
+                )));
+            }
+            // A refused destination fails before the simulation; write_set checks again.
+            resolve(p, Dest::Named)?;
         }
     }
     let (file_part, region) = load_part_and_cof(&a.part, mu)?;
@@ -217,8 +226,17 @@ pub fn simulate(a: &SimulateArgs, out: &mut Out) -> Result<ExitCode> {
         wall_ms,
     };
     let line = serde_json::to_string(&report).context("cannot serialize the result")?;
-    if let Some(p) = &a.svg {
-        write_file(p, snapshots_svg(&part, &r, motion, phi, delta))?;
+    if a.svg.is_some() || a.png.is_some() {
+        let svg = snapshots_svg(&part, &r, motion, phi, delta);
+        let png = a.png.as_ref().map(|p| png_of(&svg, p)).transpose()?;
+        let mut files = Vec::new();
+        if let Some(p) = &a.svg {
+            files.push(OutFile::named(p, svg));
+        }
+        if let (Some(p), Some(png)) = (&a.png, png) {
+            files.push(OutFile::named(p, png));
+        }
+        write_set(files)?;
     }
     out.line(&line)?;
     Ok(ExitCode::SUCCESS)
