@@ -5,7 +5,7 @@
 use crate::documents::{diagram_documents, plan_document, query_line};
 use crate::examples::EXAMPLES;
 use crate::output::{add_pngs, png_of, resolve, write_set, Dest, Out, OutFile};
-use crate::request::{self, bad, check_angle, check_phi, check_uncertainty_flags};
+use crate::request::{self, bad, check_angle, check_phi, check_uncertainty_flags, Request};
 use crate::{DemoArgs, DiagramArgs, PartsArgs, PlanArgs, QueryArgs};
 use anyhow::{anyhow, Context, Result};
 use std::path::{Path, PathBuf};
@@ -72,7 +72,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
             not_the_part(flag, p, &a.part)?;
         }
     }
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let Request { analysis, outline } = request::analysis(&a.part, &a.spec)?;
     // Refused destinations fail before the computation; write_set checks again.
     for p in outputs.iter().filter_map(|(_, p)| p.as_ref()) {
         resolve(p, Dest::Named)?;
@@ -89,7 +89,8 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     let nominal = analysis
         .uncertain()
         .then(|| analysis.nominal().diagram(a.kind));
-    let (svg, json) = diagram_documents(&analysis, &diagram, nominal.as_ref(), None)?;
+    let (svg, json) =
+        diagram_documents(&analysis, Some(&outline), &diagram, nominal.as_ref(), None)?;
     let png = a.png.as_ref().map(|p| png_of(&svg, p)).transpose()?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
@@ -117,7 +118,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
 pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let phi = check_phi("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let analysis = request::analysis(&a.part, &a.spec)?.analysis;
     let report = analysis.query(a.motion, Move { delta, phi });
     out.line(&query_line(&analysis, report, a.phi)?)?;
     Ok(ExitCode::SUCCESS)
@@ -132,14 +133,17 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     let mut planned: Vec<Planned> = Vec::new();
     // (The built-in parts are valid; a failure here is a bug.)
     for e in EXAMPLES {
-        let analysis = request::example_analysis(e, None)
+        let Request { analysis, outline } = request::example_analysis(e, None)
             .map_err(|err| anyhow!("built-in example {}: {err:#}", e.name))?;
         let files = Files::all(analysis.part().name());
-        planned.push(plan_part(&analysis, &a.out, &files)?);
+        planned.push(plan_part(&analysis, Some(&outline), &a.out, &files)?);
     }
     // The paper's Figure 3: the triangle under friction and pose uncertainty.
     let e = &EXAMPLES[0];
-    let triangle = request::example_analysis(e, Some([FIGURE3.mu_min, FIGURE3.mu_max]))
+    let Request {
+        analysis: triangle,
+        outline,
+    } = request::example_analysis(e, Some([FIGURE3.mu_min, FIGURE3.mu_max]))
         .map_err(|err| anyhow!("built-in example {}: {err:#}", e.name))?;
     let analysis = Analysis::new(
         triangle.part(),
@@ -154,7 +158,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         kinds: Some(&[DiagramKind::SqueezeGrasp]),
         json: None,
     };
-    let mut p = plan_part(&analysis, &a.out, &files)?;
+    let mut p = plan_part(&analysis, Some(&outline), &a.out, &files)?;
     p.header = Some(format!(
         "{} under the uncertainty of Brost's Figure 3:",
         analysis.part().name()
@@ -209,7 +213,7 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         return plan_mesh(a, out);
     }
     crate::meshes::no_mesh_options(&a.mesh, &a.part)?;
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let Request { analysis, outline } = request::analysis(&a.part, &a.spec)?;
     // A destination that will be refused fails now, not after the computation (and before
     // --out is created); write_set checks again.
     // (A --json inside a --out not yet made is checked when written.)
@@ -225,7 +229,7 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         json: a.json.clone(),
         ..Files::all(analysis.part().name())
     };
-    let mut planned = plan_part(&analysis, &a.out, &files)?;
+    let mut planned = plan_part(&analysis, Some(&outline), &a.out, &files)?;
     if a.png {
         add_pngs(&mut planned.files)?;
     }
@@ -287,8 +291,13 @@ struct Planned {
 }
 
 /// The diagrams of analysis `a` named by `files` in `dir` (and the plan document if asked)
-/// and the plan's lines; nothing is written yet.
-fn plan_part(a: &Analysis, dir: &Path, files: &Files) -> Result<Planned> {
+/// and the plan's lines; nothing is written yet. `outline`: the user's, before the hull.
+fn plan_part(
+    a: &Analysis,
+    outline: Option<&[[f64; 2]]>,
+    dir: &Path,
+    files: &Files,
+) -> Result<Planned> {
     let p = a.plan();
     // Under uncertainty each guaranteed diagram is drawn over the nominal one.
     let nominal = a.uncertain().then(|| a.nominal().diagrams());
@@ -303,7 +312,8 @@ fn plan_part(a: &Analysis, dir: &Path, files: &Files) -> Result<Planned> {
             .find(|g| g.kind == d.kind.name())
             .and_then(|g| g.candidates.first())
             .map(|c| c.mv);
-        let (svg, json) = diagram_documents(a, d, nominal.as_ref().map(|n| &n[i]), chosen)?;
+        let (svg, json) =
+            diagram_documents(a, outline, d, nominal.as_ref().map(|n| &n[i]), chosen)?;
         let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             written.push(OutFile::derived(dir.join(format!("{stem}.{ext}")), text));

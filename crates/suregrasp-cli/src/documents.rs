@@ -75,16 +75,21 @@ fn stated_cof(a: &Analysis) -> Option<CofRegion> {
 
 /// The SVG and JSON documents of `diagram` of analysis `a`. Under uncertainty the SVG draws
 /// the nominal diagram `nominal` faintly beneath, and `chosen` (a move) with the rectangle of
-/// the given uncertainty.
+/// the given uncertainty. `outline` is the user's outline before the hull (drawn with the
+/// hull dashed over its notches), when there is one.
 pub(crate) fn diagram_documents(
     a: &Analysis,
+    outline: Option<&[[f64; 2]]>,
     diagram: &Diagram,
     nominal: Option<&Diagram>,
     chosen: Option<Move>,
 ) -> Result<(String, String)> {
     let part = a.part();
     let u = &a.spec().uncertainty;
-    let options = suregrasp_render::Options { avoid: a.avoided() };
+    let options = suregrasp_render::DrawOptions {
+        avoid: a.avoided(),
+        input_outline: outline,
+    };
     let svg = match nominal.filter(|_| a.uncertain()) {
         None => suregrasp_render::diagram_svg_with(part, diagram, &options),
         Some(n) => suregrasp_render::guaranteed_svg_with(

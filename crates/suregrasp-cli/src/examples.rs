@@ -45,6 +45,12 @@ pub const EXAMPLES: &[Example] = &[
         about: "irregular convex pentagon with an off-centre COF, mu 0.3",
         text: include_str!("../../../parts/pentagon.json"),
     },
+    Example {
+        name: "l-bracket",
+        file: "l-bracket.json",
+        about: "non-convex L bracket, 10 x 8, arms 3 wide, COF its area centroid, mu 0.3: analysed as its hull, drawn with its notch",
+        text: include_str!("../../../parts/l-bracket.json"),
+    },
 ];
 
 /// How an embedded part is named in messages.

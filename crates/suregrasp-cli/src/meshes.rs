@@ -481,8 +481,10 @@ fn plan_loaded(
                             .find(|g| g.kind == d.kind.name())
                             .and_then(|g| g.candidates.first())
                             .map(|c| c.mv);
+                        // (A pose's outline is convex: the hull of its band's section.)
                         let (svg, json) = diagram_documents(
                             &r.analysis,
+                            None,
                             d,
                             nominal.as_ref().map(|n| &n[k]),
                             chosen,

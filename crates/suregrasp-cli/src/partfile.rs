@@ -70,6 +70,9 @@ const MU_INTERVAL: &str = r#"{"min": a, "max": b}"#;
 pub struct Parsed {
     /// The part, built with the lowest friction coefficient.
     pub part: Part,
+    /// The file's `vertices` as given (input order, before the convex hull): the real outline
+    /// the pictures draw, notches included (`DrawOptions::input_outline`).
+    pub outline: Vec<[f64; 2]>,
     /// The uncertainty the file states: its friction interval (after any override) and its
     /// angle bounds, zero when absent.
     pub u: Uncertainty,
@@ -518,6 +521,7 @@ pub fn parse(
     }
     Ok(Parsed {
         part,
+        outline: vertices,
         u,
         warnings,
         avoid_edges,

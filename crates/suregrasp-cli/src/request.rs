@@ -110,9 +110,17 @@ pub(crate) fn check_cof_radius(r: Option<f64>) -> Result<Option<f64>> {
     }
 }
 
+/// An analysed request and what only its pictures need from the part file.
+pub(crate) struct Request {
+    pub analysis: Analysis,
+    /// The file's outline as given, before the convex hull (the part keeps only the hull): the
+    /// pictures draw it so a notch stays visible.
+    pub outline: Vec<[f64; 2]>,
+}
+
 /// The validated request of `diagram`, `query` and `plan`: the part file at `path` with the
 /// flags `flags` (warnings to stderr), analysed.
-pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
+pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Request> {
     let mu = check_uncertainty_flags(&flags.u)?;
     check_cof_radius(flags.cof_radius)?;
     let asked = parse_edges(&flags.avoid_edge)?;
@@ -138,28 +146,38 @@ pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
             disk
         }
     };
-    new_analysis(
+    let analysis = new_analysis(
         &file.part,
         Spec {
             uncertainty: u,
             avoid,
             cof,
         },
-    )
+    )?;
+    Ok(Request {
+        analysis,
+        outline: file.outline,
+    })
 }
 
 /// The request of a built-in example part (`demo`): its file's spec, with `mu` replacing its
 /// friction when given.
-pub(crate) fn example_analysis(e: &examples::Example, mu: Option<[f64; 2]>) -> Result<Analysis> {
-    let p = build(&examples::label(e), e.name, e.text, mu)?;
-    new_analysis(
+pub(crate) fn example_analysis(e: &examples::Example, mu: Option<[f64; 2]>) -> Result<Request> {
+    // No warnings: a built-in part's are known and said in its description (the L bracket is
+    // analysed as its hull), and `demo` would repeat them on every run.
+    let p = partfile::parse(&examples::label(e), e.name, e.text, mu).map_err(anyhow::Error::new)?;
+    let analysis = new_analysis(
         &p.part,
         Spec {
             uncertainty: p.u,
             avoid: p.avoid_edges,
             cof: p.cof_region,
         },
-    )
+    )?;
+    Ok(Request {
+        analysis,
+        outline: p.outline,
+    })
 }
 
 fn new_analysis(part: &Part, spec: Spec) -> Result<Analysis> {

@@ -569,7 +569,7 @@ fn diagram_json_and_svg() {
 #[test]
 fn diagram_areas_partition_the_plane_for_every_example() {
     let dir = tempfile::tempdir().unwrap();
-    for name in ["triangle", "square", "rectangle", "octagon", "pentagon"] {
+    for name in NAMES {
         let json = dir.path().join(format!("{name}.json"));
         let r = run(&[
             "diagram",
@@ -588,6 +588,72 @@ fn diagram_areas_partition_the_plane_for_every_example() {
             .sum();
         assert!((total - 64800.0).abs() < 1e-6, "{name}: {total}");
     }
+}
+
+/// The points of an SVG path made of `M`/`L` commands and a closing `Z`.
+fn path_points(d: &str) -> Vec<[f64; 2]> {
+    d.trim_end_matches('Z')
+        .split(['M', 'L'])
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| {
+            let v: Vec<f64> = p.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1]]
+        })
+        .collect()
+}
+
+#[test]
+fn a_non_convex_part_is_drawn_with_its_notch() {
+    // The part file's own vertices (not the hull's five) reach the picture: the shipped L
+    // bracket and a user's copy of it, by `diagram` and by `plan`.
+    let dir = tempfile::tempdir().unwrap();
+    let mine = dir.path().join("mine.json");
+    let file: Value =
+        serde_json::from_str(&fs::read_to_string(example("l-bracket")).unwrap()).unwrap();
+    let l: Vec<[f64; 2]> = serde_json::from_value(file["vertices"].clone()).unwrap();
+    assert_eq!(l.len(), 6);
+    fs::write(
+        &mine,
+        r#"{"vertices": [[0, 0], [10, 0], [10, 3], [3, 3], [3, 8], [0, 8]], "mu": 0.3}"#,
+    )
+    .unwrap();
+    for part in [example("l-bracket"), s(&mine).to_string()] {
+        let svg = dir.path().join("d.svg");
+        let r = run(&["diagram", "push-stability", &part, "--svg", s(&svg)]);
+        assert_eq!(r.code, 0, "{}", r.stderr);
+        let text = fs::read_to_string(&svg).unwrap();
+        let needle = "class=\"input-outline\" d=\"";
+        let at = text.find(needle).expect("the outline is drawn") + needle.len();
+        let pts = path_points(&text[at..at + text[at..].find('"').unwrap()]);
+        // The drawing is the outline scaled and flipped (SVG y down): every vertex, in order.
+        assert_eq!(pts.len(), l.len(), "{pts:?}");
+        let k = (pts[1][0] - pts[0][0]) / (l[1][0] - l[0][0]);
+        for (p, q) in pts.iter().zip(&l) {
+            assert!((p[0] - (pts[0][0] + k * q[0])).abs() < 0.6, "{p:?} {q:?}");
+            assert!((p[1] - (pts[0][1] - k * q[1])).abs() < 0.6, "{p:?} {q:?}");
+        }
+        // The hull edge over the notch (input 2-4) is dashed, and only that one.
+        assert_eq!(text.matches("part-edge hull-only").count(), 1, "{part}");
+    }
+    let out = dir.path().join("out");
+    let r = run(&["plan", &example("l-bracket"), "--out", s(&out)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    for k in KINDS {
+        let text = fs::read_to_string(out.join(format!("l-bracket-{k}.svg"))).unwrap();
+        assert!(text.contains("class=\"input-outline\""), "{k}");
+    }
+    // A convex part's outline is its hull: nothing extra is drawn.
+    let svg = dir.path().join("t.svg");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        &example("triangle"),
+        "--svg",
+        s(&svg),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let text = fs::read_to_string(&svg).unwrap();
+    assert!(!text.contains("input-outline") && !text.contains("hull-only"));
 }
 
 #[test]
@@ -641,7 +707,14 @@ fn non_convex_outline_warns_and_succeeds() {
 
 // ----- demo and parts ----------------------------------------------------------------------
 
-const NAMES: [&str; 5] = ["triangle", "square", "rectangle", "octagon", "pentagon"];
+const NAMES: [&str; 6] = [
+    "triangle",
+    "square",
+    "rectangle",
+    "octagon",
+    "pentagon",
+    "l-bracket",
+];
 
 /// The diagram kinds `plan` (and so `demo`) writes for every part.
 const KINDS: [&str; 6] = [
@@ -663,7 +736,7 @@ fn demo_writes_every_diagram_of_every_example() {
     let out = dir.path().join("demo");
     let r = run(&["demo", "--out", s(&out)]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(wrote_lines(&r.stdout), 74, "{}", r.stdout);
+    assert_eq!(wrote_lines(&r.stdout), 86, "{}", r.stdout);
     let mut expected: Vec<String> = NAMES
         .iter()
         .flat_map(|n| {
@@ -707,14 +780,14 @@ fn demo_works_from_any_directory_with_the_default_out() {
     let dir = tempfile::tempdir().unwrap();
     let r = run_in(Some(dir.path()), &["demo"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 74);
+    assert_eq!(listing(&dir.path().join("suregrasp-out")).len(), 86);
 }
 
 #[test]
 fn demo_writes_nothing_when_one_file_cannot_be_written() {
     let dir = tempfile::tempdir().unwrap();
     // A directory where one output file should go: the whole set is refused before anything
-    // is written (the 74 files are published together or not at all).
+    // is written (the 86 files are published together or not at all).
     fs::create_dir(dir.path().join("square-push-stability.svg")).unwrap();
     let r = run(&["demo", "--out", s(dir.path())]);
     assert_eq!(r.code, 1, "{}", r.stderr);

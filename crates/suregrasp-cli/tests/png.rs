@@ -134,7 +134,10 @@ fn diagram_png_is_the_svgs_picture_at_its_size() {
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
     assert_eq!(fs::read(&alone).unwrap(), fs::read(&png).unwrap());
-    assert_eq!(listing(dir.path()), ["alone.png", "sq.json", "sq.png", "sq.svg"]);
+    assert_eq!(
+        listing(dir.path()),
+        ["alone.png", "sq.json", "sq.png", "sq.svg"]
+    );
 }
 
 #[test]
@@ -217,7 +220,10 @@ fn demo_png_adds_one_png_per_svg() {
     // more per SVG and nothing else.
     let plain = run(&["demo", "--out", s(&dir.path().join("plain"))]);
     assert_eq!(plain.code, 0, "{}", plain.stderr);
-    assert_eq!(listing(&dir.path().join("plain")).len(), files.len() - svgs.len());
+    assert_eq!(
+        listing(&dir.path().join("plain")).len(),
+        files.len() - svgs.len()
+    );
     assert!(others > 0);
     for f in &svgs {
         let png = out.join(f.replace(".svg", ".png"));
@@ -255,8 +261,18 @@ fn bad_png_destinations_are_refused_and_nothing_is_written() {
         assert!(listing(dir.path()).is_empty());
     }
     let r = run(&[
-        "simulate", &tri, "--motion", "push", "--phi", "0", "--delta", "90", "--svg", s(&a),
-        "--png", s(&a),
+        "simulate",
+        &tri,
+        "--motion",
+        "push",
+        "--phi",
+        "0",
+        "--delta",
+        "90",
+        "--svg",
+        s(&a),
+        "--png",
+        s(&a),
     ]);
     assert_eq!(r.code, 2, "{}", r.stderr);
     assert!(r.stderr.contains("name the same file"), "{}", r.stderr);

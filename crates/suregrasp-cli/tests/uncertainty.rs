@@ -576,7 +576,7 @@ fn demo_adds_the_figure3_diagram() {
     let r = run(&["demo", "--out", s(dir.path())]);
     assert_eq!(r.code, 0, "{}", r.stderr);
     let files = listing(dir.path());
-    assert_eq!(files.len(), 74);
+    assert_eq!(files.len(), 86);
     assert!(files.contains(&"triangle-figure3-squeeze-grasp.svg".to_string()));
     let d: Value = serde_json::from_str(
         &fs::read_to_string(dir.path().join("triangle-figure3-squeeze-grasp.json")).unwrap(),
