@@ -89,6 +89,7 @@ pub(crate) fn diagram_documents(
     let options = suregrasp_render::DrawOptions {
         avoid: a.avoided(),
         input_outline: outline,
+        cof_region: Some(&a.spec().cof),
     };
     let svg = match nominal.filter(|_| a.uncertain()) {
         None => suregrasp_render::diagram_svg_with(part, diagram, &options),

@@ -677,3 +677,55 @@ fn a_cof_disk_is_echoed_and_only_ever_shrinks_the_margin() {
     assert_eq!(z["margin_deg"], q0["margin_deg"]);
     assert!(z.get("cof_region").is_none(), "{z}");
 }
+
+/// The pictures show the COF region: a disk (`--cof-radius`) or the file's polygon in the part
+/// drawing of every diagram `plan` writes, and in the caption; a point shows none.
+#[test]
+fn the_cof_region_is_drawn_in_the_part_panel_and_the_caption() {
+    let dir = tempfile::tempdir().unwrap();
+    let tri = example("triangle");
+    let svg = dir.path().join("d.svg");
+    let r = run(&[
+        "diagram",
+        "push-stability",
+        &tri,
+        "--cof-radius",
+        "0.3",
+        "--svg",
+        s(&svg),
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let text = fs::read_to_string(&svg).unwrap();
+    assert_eq!(
+        text.matches("class=\"cof-region\" data-kind=\"disk\"")
+            .count(),
+        1
+    );
+    // (The caption wraps: its lines are separate texts.)
+    assert!(text.contains("COF within 0.3 of"), "the caption");
+    assert!(text.contains("where the COF may be"), "the note");
+    // The file's polygon, in every diagram of a plan.
+    let poly = dir.path().join("poly.json");
+    fs::write(
+        &poly,
+        r#"{"name": "poly", "vertices": [[0, 0], [10, 0], [3, 2.5]], "cof": {"polygon": [[2.4, 0.8], [2.8, 0.8], [2.6, 1.2]]}, "mu": 0.25}"#,
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let r = run(&["plan", s(&poly), "--out", s(&out)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    for f in listing(&out).iter().filter(|f| f.ends_with(".svg")) {
+        let text = fs::read_to_string(out.join(f)).unwrap();
+        assert_eq!(
+            text.matches("class=\"cof-region\" data-kind=\"polygon\"")
+                .count(),
+            1,
+            "{f}"
+        );
+        assert!(text.contains("COF anywhere in the"), "{f}");
+    }
+    // The known COF: no region.
+    let r = run(&["diagram", "push-stability", &tri, "--svg", s(&svg)]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    assert!(!fs::read_to_string(&svg).unwrap().contains("cof-region"));
+}

@@ -18,6 +18,7 @@ use std::collections::HashSet;
 use svg::node::element::{ClipPath, Definitions, Group, Line, Pattern, Rectangle, Title};
 use svg::Document;
 
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::{Diagram, DiagramKind, Label};
 use suregrasp_core::part::Part;
 
@@ -76,6 +77,12 @@ pub struct DrawOptions<'a> {
     /// (class `part-inner-label`). An outline that is not the part's (a hull vertex missing at
     /// its input index) is ignored.
     pub input_outline: Option<&'a [[f64; 2]]>,
+    /// Where the COF may be, when only a region of it is known (Section VI's uncertainty in
+    /// the part's pressure distribution): drawn in the part panel around the COF's circled
+    /// cross, outlined and lightly filled (class `cof-region`, `data-kind` `disk` or
+    /// `polygon`), with a note under the part. `None` or [`CofRegion::Point`]: the COF alone.
+    /// The diagram itself is not changed: pass the one guaranteed over the region.
+    pub cof_region: Option<&'a CofRegion>,
 }
 
 impl<'a> From<&Options<'a>> for DrawOptions<'a> {
@@ -83,6 +90,7 @@ impl<'a> From<&Options<'a>> for DrawOptions<'a> {
         DrawOptions {
             avoid: o.avoid,
             input_outline: None,
+            cof_region: None,
         }
     }
 }
@@ -236,6 +244,7 @@ pub(crate) fn compose(
                 &stable,
                 labelled,
                 &avoid,
+                options.cof_region,
                 part_box,
             ))
             .add(sketches)
@@ -253,6 +262,7 @@ pub(crate) fn compose(
                 &stable,
                 labelled,
                 &avoid,
+                options.cof_region,
                 part_box,
             ))
             .add(legend);

@@ -1,6 +1,7 @@
 //! The part drawing beside the diagram: the outline in the user's coordinates, scaled to fit,
 //! its edges `e_k` in their regions' colours, its vertices `V_i` with the user's input index,
-//! the centre of friction as a circled cross, and untouchable edges marked.
+//! the centre of friction as a circled cross (with the region it may lie in, when only that
+//! is known), and untouchable edges marked.
 //!
 //! # Example
 //!
@@ -18,6 +19,7 @@ use std::collections::HashSet;
 
 use svg::node::element::{Circle, Group, Line, Path, Rectangle, Title};
 
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::part::Part;
 
 use crate::draw::{boxed_text, polygon_d, segment_d, text, text_box, unit};
@@ -39,7 +41,9 @@ use crate::style::{self, bold_width, num, text_width, LABEL_SIZE, NEUTRAL_TEXT, 
 /// its feature, clear of the other labels and of every drawn line. If a vertex or edge label
 /// finds no spot, the drawing is redone larger or smaller (three more tries) and the attempt
 /// missing the fewest is kept; what still finds no spot is left out rather than drawn over
-/// another.
+/// another. A COF region (`cof_region`, not a point) is drawn under the COF's mark, and the
+/// labels keep off its outline.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn part_panel(
     part: &Part,
     outline: &Outline,
@@ -47,6 +51,7 @@ pub(crate) fn part_panel(
     stable: &HashSet<usize>,
     labelled: bool,
     avoid: &[usize],
+    cof_region: Option<&CofRegion>,
     panel: [f64; 4],
 ) -> Group {
     let pads: &[f64] = if labelled {
@@ -56,7 +61,9 @@ pub(crate) fn part_panel(
     };
     let mut best: Option<(Group, usize)> = None;
     for &pad in pads {
-        let (g, missing) = drawing(part, outline, colours, stable, labelled, avoid, panel, pad);
+        let (g, missing) = drawing(
+            part, outline, colours, stable, labelled, avoid, cof_region, panel, pad,
+        );
         if missing == 0 {
             return g;
         }
@@ -81,6 +88,7 @@ fn drawing(
     stable: &HashSet<usize>,
     labelled: bool,
     avoid: &[usize],
+    cof_region: Option<&CofRegion>,
     panel: [f64; 4],
     pad: f64,
 ) -> (Group, usize) {
@@ -101,15 +109,25 @@ fn drawing(
     let header = format!("part (input coordinates), {vertices} vertices");
     let (hx, hy) = (panel_x + 10.0, panel_y + 18.0);
     g = g.add(text(hx, hy, &header, LABEL_SIZE, "start"));
-    let mut bottom_note = None;
+    let region = cof_region.and_then(RegionShape::new);
+    let mut notes = Vec::new();
     if outline.input.is_some() {
-        bottom_note = Some("dashed: hull edges over a notch (fingers touch the hull)");
+        notes.push("dashed: hull edges over a notch (fingers touch the hull)");
     }
-    let note_h = if bottom_note.is_some() { 16.0 } else { 0.0 };
+    if region.is_some() {
+        notes.push("purple: where the COF may be (guaranteed for all of it)");
+    }
+    let note_h = NOTE_LINE * notes.len() as f64;
 
     // Fit the outline into the panel, leaving room for labels; y up.
     let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-    for p in outline.hull.iter().chain(outline.input.iter().flatten()) {
+    let region_points = region.as_ref().map(RegionShape::extent).unwrap_or_default();
+    for p in outline
+        .hull
+        .iter()
+        .chain(outline.input.iter().flatten())
+        .chain(&region_points)
+    {
         x0 = x0.min(p[0]);
         y0 = y0.min(p[1]);
         x1 = x1.max(p[0]);
@@ -212,6 +230,14 @@ fn drawing(
     for &k in avoid {
         g = g.add(untouchable_mark(part, k, vs[k], vs[(k + 1) % n], 1.0));
     }
+    // The COF region over the part and under the COF's mark; its outline as segments the
+    // labels keep off.
+    let mut segments = screen.segments();
+    if let Some(region) = &region {
+        let (mark, ring) = region.drawn(map, s);
+        g = g.add(mark);
+        segments.extend((0..ring.len()).map(|i| (ring[i], ring[(i + 1) % ring.len()])));
+    }
 
     // Labels: the placer keeps them inside the panel, off the drawn lines, off the part and
     // off each other.
@@ -221,7 +247,7 @@ fn drawing(
         panel_x + panel_w - 4.0,
         panel_y + panel_h - 4.0 - note_h,
     ];
-    let mut placer = Placer::new(inner, screen.segments(), vec![screen.filled().to_vec()]);
+    let mut placer = Placer::new(inner, segments, vec![screen.filled().to_vec()]);
     placer.block(text_box(hx, hy, &header, LABEL_SIZE, "start", false));
     let c = map(part.cof());
     let r = 5.0;
@@ -393,20 +419,106 @@ fn drawing(
             }
         }
     }
-    if let Some(note) = bottom_note {
+    for (i, note) in notes.iter().enumerate() {
+        let up = NOTE_LINE * (notes.len() - 1 - i) as f64;
+        let class = if note.starts_with("dashed") {
+            "outline-note"
+        } else {
+            "cof-region-note"
+        };
         g = g.add(
             text(
                 panel_x + 10.0,
-                panel_y + panel_h - 8.0,
+                panel_y + panel_h - 8.0 - up,
                 note,
                 SMALL_SIZE,
                 "start",
             )
-            .set("class", "outline-note")
+            .set("class", class)
             .set("fill", "#555555"),
         );
     }
     (g.add(dots).add(labels).add(cof), missing)
+}
+
+/// The height of one note line under the part, px.
+const NOTE_LINE: f64 = 14.0;
+
+/// The colour of a COF region: Paul Tol's purple (bright scheme), apart from the light
+/// palette's edge colours and from the untouchable edges' warning colour.
+const COF_REGION: &str = "#aa3377";
+
+/// A COF region that is more than a point, in the part's coordinates.
+enum RegionShape {
+    Disk { center: [f64; 2], radius: f64 },
+    Polygon(Vec<[f64; 2]>),
+}
+
+impl RegionShape {
+    /// The region of `r`, or `None` for a point (or a disk of radius 0: the COF alone).
+    fn new(r: &CofRegion) -> Option<RegionShape> {
+        match r {
+            CofRegion::Point => None,
+            CofRegion::Disk { radius, .. } if !(*radius > 0.0) => None,
+            CofRegion::Disk { center, radius } => Some(RegionShape::Disk {
+                center: *center,
+                radius: *radius,
+            }),
+            CofRegion::Polygon { vertices } => Some(RegionShape::Polygon(vertices.clone())),
+        }
+    }
+
+    /// Points whose box holds the region (for fitting the drawing).
+    fn extent(&self) -> Vec<[f64; 2]> {
+        match self {
+            RegionShape::Disk {
+                center: c,
+                radius: r,
+            } => {
+                vec![[c[0] - r, c[1] - r], [c[0] + r, c[1] + r]]
+            }
+            RegionShape::Polygon(v) => v.clone(),
+        }
+    }
+
+    /// The region drawn on screen (`map`: part to screen, `scale` px per part unit) and its
+    /// outline as a ring of screen points (a disk as a 48-gon).
+    fn drawn(&self, map: impl Fn([f64; 2]) -> [f64; 2], scale: f64) -> (Group, Vec<[f64; 2]>) {
+        let g = Group::new().set("class", "cof-region");
+        match self {
+            RegionShape::Disk { center, radius } => {
+                let (c, r) = (map(*center), radius * scale);
+                let ring = (0..48)
+                    .map(|i| {
+                        let (sn, cs) = (f64::from(i) * std::f64::consts::TAU / 48.0).sin_cos();
+                        [c[0] + r * cs, c[1] + r * sn]
+                    })
+                    .collect();
+                let mark = Circle::new()
+                    .set("cx", num(c[0]))
+                    .set("cy", num(c[1]))
+                    .set("r", num(r));
+                (g.set("data-kind", "disk").add(region_style(mark)), ring)
+            }
+            RegionShape::Polygon(v) => {
+                let ring: Vec<[f64; 2]> = v.iter().map(|&p| map(p)).collect();
+                let mut d = String::new();
+                polygon_d(&mut d, &ring);
+                let mark = Path::new().set("d", d);
+                (g.set("data-kind", "polygon").add(region_style(mark)), ring)
+            }
+        }
+    }
+}
+
+/// A COF region's fill and outline.
+fn region_style<T: svg::Node>(mut e: T) -> T {
+    e.assign("fill", COF_REGION);
+    e.assign("fill-opacity", 0.18);
+    e.assign("stroke", COF_REGION);
+    e.assign("stroke-width", 1.3);
+    e.assign("stroke-linejoin", "round");
+    e
 }
 
 /// The mark of untouchable edge `k` drawn from `a` to `b` (screen), `scale` times the part

@@ -8,6 +8,7 @@ mod common;
 use std::collections::HashSet;
 
 use common::*;
+use suregrasp_core::cof::CofRegion;
 use suregrasp_core::diagram::{DiagramKind, Label, Location};
 use suregrasp_core::part::Part;
 use suregrasp_core::push::push_stability;
@@ -161,9 +162,15 @@ fn no_two_texts_overlap() {
         docs.push((format!("triangle guaranteed {}", kind.name()), doc));
     }
     let (bracket, _) = Part::new("bracket", &BRACKET, None, 0.3).unwrap();
+    // With a COF region too: the labels keep off its outline as well.
+    let region = CofRegion::Disk {
+        center: bracket.cof(),
+        radius: 0.8,
+    };
     let opts = DrawOptions {
         avoid: &[2],
         input_outline: Some(&BRACKET),
+        cof_region: Some(&region),
     };
     for d in all_diagrams(&bracket) {
         let doc = diagram_svg_with(&bracket, &d, opts);
