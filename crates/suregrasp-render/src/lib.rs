@@ -25,7 +25,9 @@
 //!   user's input index (`input #3`) and the centre of friction as a circled cross; every label
 //!   placed clear of the others and of the drawing. With the user's outline
 //!   ([`DrawOptions::input_outline`]) a non-convex part is drawn as it is, the hull's edges
-//!   dashed where they bridge a notch (`outline`).
+//!   dashed where they bridge a notch (`outline`). A COF region
+//!   ([`DrawOptions::cof_region`]: a disk or a polygon) is drawn to scale around the COF's
+//!   cross, outlined and lightly filled.
 //!
 //! The squeezing diagrams (seek/avoidance, offset-grasp for either plane, squeeze-grasp and
 //! push-grasp: Figures 42, 44-46, 58) use the same axes and add:
@@ -45,8 +47,9 @@
 //!   diagram: the part between the two fingers (thick bars; plane #1 below, its direction `e1`
 //!   turned clockwise by the grasp's `phi1`, the part on its left; plane #2 above), the two
 //!   contact features in the grasp's colour, labelled like the regions.
-//! * The push-grasp diagram carries no seek lines of its own; they are added from the part's
-//!   seek/avoidance analysis (exact, like everything else).
+//! * The push-grasp diagram's seek lines are drawn once each: the core's diagram carries them,
+//!   and a diagram without them gets them from the part's seek/avoidance analysis (exact, like
+//!   everything else).
 //!
 //! * **Untouchable edges** (Section VII, [`Options::avoid`]): thick, dashed in a warning
 //!   colour over a pale band, in the part drawing and in every final-configuration sketch, and
@@ -83,7 +86,8 @@
 //! `data-anchor`, where its line ends) holding `leader-line` and `leader-anchor`, `frame`,
 //! `edge-line`, `boundary divergent|convergent|partial|seek|avoidance|outline`,
 //! `edge-label`, `band-label`, `part-edge` (`part-edge hull-only` over a notch),
-//! `part-edge-label`, `part-vertex-label`, `part-inner-label`, `input-outline`, `cof`; on
+//! `part-edge-label`, `part-vertex-label`, `part-inner-label`, `input-outline`, `cof`,
+//! `cof-region` (with `data-kind`, when a region is given); on
 //! squeezing diagrams also `axis-right`, `axis-top`, `edge-extension`, `grasp-sketch` (with
 //! `data-label`), `finger` (with `data-plane`), `contact` (with `data-feature`,
 //! `data-plane`), `sketch-label` and `empty-note`; with untouchable edges
