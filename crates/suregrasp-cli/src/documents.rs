@@ -92,14 +92,14 @@ pub(crate) fn diagram_documents(
         cof_region: Some(&a.spec().cof),
     };
     let svg = match nominal.filter(|_| a.uncertain()) {
-        None => suregrasp_render::diagram_svg_with(part, diagram, &options),
+        None => suregrasp_render::diagram_svg_with(part, diagram, options),
         Some(n) => suregrasp_render::guaranteed_svg_with(
             part,
             n,
             diagram,
             chosen.map(|m| ([m.delta, m.phi], [u.delta, u.phi_total()])),
             &svg_caption(u, &a.spec().cof),
-            &options,
+            options,
         ),
     };
     let doc = DiagramDoc {

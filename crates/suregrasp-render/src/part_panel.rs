@@ -459,7 +459,12 @@ impl RegionShape {
     fn new(r: &CofRegion) -> Option<RegionShape> {
         match r {
             CofRegion::Point => None,
-            CofRegion::Disk { radius, .. } if !(*radius > 0.0) => None,
+            // (A radius of 0, or NaN, is no region; validation refuses NaN before this.)
+            CofRegion::Disk { radius, .. }
+                if radius.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) =>
+            {
+                None
+            }
             CofRegion::Disk { center, radius } => Some(RegionShape::Disk {
                 center: *center,
                 radius: *radius,
