@@ -145,6 +145,9 @@ pub(crate) struct Overlay {
     pub(crate) under: Group,
     /// Drawn over the regions, their boundaries and labels, beneath the axes.
     pub(crate) over: Option<Group>,
+    /// Screen segments of `over` the region labels keep clear of where they can (the chosen
+    /// move's rectangle and dot), so no label sits on the marker.
+    pub(crate) keep_off: Vec<([f64; 2], [f64; 2])>,
     /// Legend rows below the usual legend: the group from `[x, top]`, and its bottom.
     pub(crate) legend: Box<dyn Fn(f64, f64) -> (Group, f64)>,
 }
@@ -194,7 +197,8 @@ pub(crate) fn compose(
         .add(regions(part, diagram, &palette))
         .add(edge_lines(part, squeezing))
         .add(boundaries(&drawn, n > simplify::HUGE));
-    let labels = plan_region_labels(part, diagram, &drawn, &palette, squeezing);
+    let keep_off = overlay.map_or(&[][..], |o| &o.keep_off[..]);
+    let labels = plan_region_labels(part, diagram, &drawn, keep_off, &palette, squeezing);
     plot = plot.add(labels.inside());
     if let Some(over) = overlay.and_then(|o| o.over.as_ref()) {
         plot = plot.add(over.clone());

@@ -85,16 +85,20 @@ pub(crate) struct RegionLabels {
 /// boundaries, else crossing lines over a white halo), at the largest size that fits; the
 /// region's largest polygon, and others of at least [`SECOND_LABEL_SHARE`] of its area, get a
 /// callout when none fits. Parts with more than `MAX_LABELLED_FEATURES` edges get no callouts.
+/// `keep_off` (screen segments of marks drawn over the plot) counts as boundaries.
 pub(crate) fn plan_region_labels(
     part: &Part,
     diagram: &Diagram,
     drawn: &[Boundary],
+    keep_off: &[([f64; 2], [f64; 2])],
     palette: &Palette,
     squeezing: bool,
 ) -> RegionLabels {
+    // (The marks over the plot count as boundaries: a label drawn over them is hidden.)
     let boundary_segs: Vec<([f64; 2], [f64; 2])> = drawn
         .iter()
         .map(|b| (screen(b.from), screen(b.to)))
+        .chain(keep_off.iter().copied())
         .collect();
     let mut all_segs = boundary_segs.clone();
     for k in 0..part.len() {

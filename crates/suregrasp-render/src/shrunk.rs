@@ -121,6 +121,7 @@ pub fn guaranteed_svg_with<'a>(
             part.len() > simplify::HUGE,
         ));
     let over = chosen.map(|(c, half)| chosen_marker(c, half));
+    let keep_off = chosen.map_or_else(Vec::new, |(c, half)| chosen_segments(c, half));
     let caption = caption.to_string();
     let has_chosen = chosen;
     let legend = move |x: f64, top: f64| uncertainty_legend(x, top, has_chosen, &caption);
@@ -132,18 +133,19 @@ pub fn guaranteed_svg_with<'a>(
         ),
         under,
         over,
+        keep_off,
         legend: Box::new(legend),
     };
     compose(part, guaranteed, Some(&overlay), &options.into())
 }
 
-/// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across
-/// the phi seam shows on both sides) and a dot at the move.
-fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
+/// The chosen move's rectangle on screen: one copy per turn it shows in (a rectangle across
+/// the phi seam shows on both sides).
+fn chosen_rectangles(c: [f64; 2], half: [f64; 2]) -> Vec<Vec<[f64; 2]>> {
     let [delta, phi] = c;
     let [ud, up] = half;
     let phi = phi.rem_euclid(360.0);
-    let mut d = String::new();
+    let mut out = Vec::new();
     for shift in [-360.0, 0.0, 360.0] {
         let (lo, hi) = (phi + shift - up, phi + shift + up);
         if hi < 0.0 || lo > 360.0 {
@@ -155,7 +157,39 @@ fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
             [delta + ud, hi],
             [delta - ud, hi],
         ];
-        let pts: Vec<[f64; 2]> = corners.iter().map(|&p| screen(p)).collect();
+        out.push(corners.iter().map(|&p| screen(p)).collect());
+    }
+    out
+}
+
+/// The marker's outline as segments for the label layout: the rectangles' sides and a small
+/// square around the dot.
+fn chosen_segments(c: [f64; 2], half: [f64; 2]) -> Vec<([f64; 2], [f64; 2])> {
+    let at = screen([c[0], c[1].rem_euclid(360.0)]);
+    let r = 5.0;
+    let dot = vec![
+        [at[0] - r, at[1] - r],
+        [at[0] + r, at[1] - r],
+        [at[0] + r, at[1] + r],
+        [at[0] - r, at[1] + r],
+    ];
+    let mut segs = Vec::new();
+    for ring in chosen_rectangles(c, half).into_iter().chain([dot]) {
+        for i in 0..ring.len() {
+            segs.push((ring[i], ring[(i + 1) % ring.len()]));
+        }
+    }
+    segs
+}
+
+/// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across
+/// the phi seam shows on both sides) and a dot at the move.
+fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
+    let [delta, phi] = c;
+    let [ud, up] = half;
+    let phi = phi.rem_euclid(360.0);
+    let mut d = String::new();
+    for pts in chosen_rectangles(c, half) {
         polygon_d(&mut d, &pts);
     }
     let at = screen([delta, phi]);

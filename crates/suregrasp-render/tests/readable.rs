@@ -348,3 +348,65 @@ fn a_non_convex_part_is_drawn_with_its_notch() {
     );
     assert_eq!(other, without);
 }
+
+#[test]
+fn region_labels_keep_off_the_chosen_move() {
+    // The triangle under Brost's Figure 3 uncertainty with the move `demo` draws (delta 135.9,
+    // phi 3.8: inside the thin guaranteed (e1,V3) strip near phi 0, where the label would
+    // otherwise sit on the marker).
+    let tri = &shipped_parts()[0];
+    let u = Uncertainty {
+        mu_min: 0.15,
+        mu_max: 0.35,
+        phi: 5.0,
+        ori: 50.0,
+        delta: 5.0,
+    };
+    let kind = DiagramKind::SqueezeGrasp;
+    let nominal = all_diagrams(tri)
+        .into_iter()
+        .find(|d| d.kind == kind)
+        .unwrap();
+    let g = guaranteed(tri, kind, &u);
+    let doc = guaranteed_svg_with(
+        tri,
+        &nominal,
+        &g,
+        Some(([135.9, 3.8], [5.0, 55.0])),
+        "Figure 3",
+        &Options::default(),
+    );
+    let els = elements(&doc);
+    let rect = els
+        .iter()
+        .find(|e| e.has_class("uncertainty-rectangle"))
+        .unwrap();
+    let pts = path_points(&rect.attrs["d"]);
+    assert_eq!(pts.len() % 4, 0);
+    let dot = els.iter().find(|e| e.has_class("chosen-move")).unwrap();
+    let (cx, cy, r) = (dot.num("cx"), dot.num("cy"), dot.num("r"));
+    let labels: Vec<&El> = els
+        .iter()
+        .filter(|e| e.tag == "text" && e.has_class("region-label"))
+        .collect();
+    assert!(labels.len() >= 2, "{}", labels.len());
+    for l in labels {
+        let b = text_box(l);
+        assert!(
+            !overlap(b, [cx - r, cy - r, cx + r, cy + r]),
+            "{} at {b:?} over the chosen move",
+            l.text
+        );
+        for ring in pts.chunks(4) {
+            for i in 0..4 {
+                let (a, c) = (ring[i], ring[(i + 1) % 4]);
+                for t in 0..=50 {
+                    let t = f64::from(t) / 50.0;
+                    let q = [a[0] + t * (c[0] - a[0]), a[1] + t * (c[1] - a[1])];
+                    let inside = q[0] > b[0] && q[0] < b[2] && q[1] > b[1] && q[1] < b[3];
+                    assert!(!inside, "{} at {b:?} over the rectangle at {q:?}", l.text);
+                }
+            }
+        }
+    }
+}
