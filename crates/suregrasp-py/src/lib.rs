@@ -364,15 +364,13 @@ impl NativeDiagram {
         let reduced = check_phi("phi", phi)?;
         let delta = check_angle("delta", delta)?;
         let a = &self.analysis;
-        let report = suregrasp_core::report::query(
-            a.part(),
-            &self.diagram,
-            motion,
-            Move {
-                delta,
-                phi: reduced,
-            },
-        );
+        let mv = Move {
+            delta,
+            phi: reduced,
+        };
+        let mut report = suregrasp_core::report::query(a.part(), &self.diagram, motion, mv);
+        // Why not, and the nearest guaranteed moves, as the CLI's answer has them.
+        a.explain_into(&mut report, motion, mv);
         documents::query_json(a, report, phi).map_err(json_error)
     }
 
