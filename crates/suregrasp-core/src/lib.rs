@@ -22,6 +22,8 @@
 //! | [`decision`] | grasp firmness and balance, ranking | Section VII |
 //! | [`plan`] | every diagram and the best move of each grasp | Section VII |
 //! | [`report`] | the documented JSON shapes | — |
+//! | [`setup`] | the gripper, the part's placement and its uncertainty, obstacles, the part's body | issue 11 |
+//! | [`execution`] | each candidate's gripper motion in the table frame: start, offset, pushing distance, finger length, obstacles, waypoints; the executable ranking | Sections II, VII; the reference note |
 //!
 //! Conventions (the paper's): angles in degrees; `phi` is measured clockwise from `e1` to the
 //! plane, `delta` counter-clockwise from the plane to the push direction, `0 < delta < 180`;
@@ -42,6 +44,7 @@ pub mod analysis;
 pub mod contact_pairs;
 pub mod decision;
 pub mod diagram;
+pub mod execution;
 pub mod feature;
 pub mod grasp;
 pub mod motion;
@@ -52,6 +55,7 @@ pub mod plan;
 pub mod push;
 pub mod region;
 pub mod report;
+pub mod setup;
 pub mod squeeze;
 pub mod uncertainty;
 
