@@ -136,6 +136,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         stem: format!("{}-figure3", analysis.part().name()),
         kinds: Some(&[DiagramKind::SqueezeGrasp]),
         json: None,
+        setup: None,
     };
     let mut p = plan_part(&analysis, &a.out, &files)?;
     p.header = Some(format!(
@@ -186,8 +187,15 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
+    // The setup (issue 11): read after the part file, so its errors come in the same order as
+    // every other input's.
+    let setup = match &a.setup {
+        Some(path) => Some(crate::motions::read_setup(path)?),
+        None => None,
+    };
     let files = Files {
         json: a.json.clone(),
+        setup,
         ..Files::all(analysis.part().name())
     };
     publish(vec![plan_part(&analysis, &a.out, &files)?], out)
@@ -201,6 +209,9 @@ struct Files {
     kinds: Option<&'static [DiagramKind]>,
     /// The plan document (`--json`).
     json: Option<PathBuf>,
+    /// `plan --setup`: each candidate's motion, in the plan document and the lines, and the
+    /// recommended motion's drawing.
+    setup: Option<suregrasp_core::setup::Setup>,
 }
 
 impl Files {
@@ -209,6 +220,7 @@ impl Files {
             stem: stem.to_string(),
             kinds: None,
             json: None,
+            setup: None,
         }
     }
 }
@@ -243,13 +255,36 @@ fn plan_part(a: &Analysis, dir: &Path, files: &Files) -> Result<Planned> {
             written.push(OutFile::derived(dir.join(format!("{stem}.{ext}")), text));
         }
     }
+    let mut lines = crate::text::plan_lines(a, &p);
+    let Some(setup) = &files.setup else {
+        if let Some(path) = &files.json {
+            written.push(OutFile::named(path, plan_document(a, &p)?));
+        }
+        return Ok(Planned {
+            header: None,
+            files: written,
+            lines,
+        });
+    };
+    // With a setup: the motions (crate::motions), added to the document, the lines and the
+    // files.
+    let ep = crate::motions::executable(a, setup)?;
     if let Some(path) = &files.json {
-        written.push(OutFile::named(path, plan_document(a, &p)?));
+        written.push(OutFile::named(
+            path,
+            crate::motions::plan_document(a, &p, &ep, setup)?,
+        ));
     }
+    let (name, svg) = crate::motions::motion_svg(a, &ep, setup);
+    written.push(OutFile::derived(
+        dir.join(format!("{}-{name}.svg", files.stem)),
+        svg,
+    ));
+    lines.extend(crate::motions::lines(a, &ep));
     Ok(Planned {
         header: None,
         files: written,
-        lines: crate::text::plan_lines(a, &p),
+        lines,
     })
 }
 

@@ -32,6 +32,9 @@ struct PlanDoc {
     report: report::PlanReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// `plan --setup`: every candidate's motion (absent without a setup).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    execution: Option<suregrasp_core::execution::report::ExecutionReport>,
 }
 
 /// A query answer, plus the untouchable edges and the uncertainty it was located under when
@@ -94,10 +97,20 @@ pub(crate) fn diagram_documents(
 
 /// The plan's JSON document.
 pub(crate) fn plan_document(a: &Analysis, p: &Plan) -> Result<String> {
+    plan_document_with(a, p, None)
+}
+
+/// The plan's JSON document with the motions of `plan --setup`, when given.
+pub(crate) fn plan_document_with(
+    a: &Analysis,
+    p: &Plan,
+    execution: Option<suregrasp_core::execution::report::ExecutionReport>,
+) -> Result<String> {
     let u = stated(a);
     let doc = PlanDoc {
         report: report::PlanReport::new(a.part(), p, u.as_ref()),
         uncertainty: u,
+        execution,
     };
     let mut text = to_json(a.part(), &doc).context("cannot serialize the plan")?;
     text.push('\n');

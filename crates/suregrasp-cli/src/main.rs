@@ -7,9 +7,11 @@
 mod commands;
 mod documents;
 mod examples;
+mod motions;
 mod output;
 mod partfile;
 mod request;
+mod setupfile;
 mod simulate;
 mod text;
 mod validate;
@@ -180,6 +182,11 @@ pub struct PlanArgs {
     /// "kind": "plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// The gripper, where the part lies (with its x-y uncertainty), the obstacles and the part's
+    /// body (a setup file, JSON; see USAGE): adds each candidate's motion in the table frame,
+    /// ranks executable candidates first and draws the recommended motion (NAME-motion.svg).
+    #[arg(long, value_name = "FILE")]
+    pub setup: Option<PathBuf>,
 }
 
 #[derive(Args, Debug)]

@@ -79,6 +79,7 @@
 //! ```
 
 mod rank;
+pub mod report;
 pub(crate) mod support;
 
 use crate::analysis::Analysis;
@@ -181,8 +182,7 @@ pub enum Rejection {
     Obstacle {
         /// The obstacle's name.
         name: String,
-        /// The segment (between waypoints `segment` and `segment + 1`; the start box alone is
-        /// segment 0 too).
+        /// The first segment that meets it (between waypoints `segment` and `segment + 1`).
         segment: usize,
     },
 }
@@ -217,6 +217,9 @@ pub struct GripperMotion {
     pub grasp_type: &'static str,
     /// Finger #1's face heading, degrees counter-clockwise from the table's x.
     pub heading_deg: f64,
+    /// Finger #1's motion direction (the move's `delta` from its face), degrees
+    /// counter-clockwise from the table's x; finger #2 moves along its mirror image about `n`.
+    pub direction_deg: f64,
     /// The waypoints, from the start to the grip (empty when no bound makes them).
     pub waypoints: Vec<Waypoint>,
     /// The opening at the start.
@@ -627,7 +630,10 @@ fn motion_of(
     for (i, area) in swept.iter().enumerate() {
         let poly = polygon(area);
         for o in &setup.obstacles {
-            if poly.intersects(&polygon(&o.vertices)) {
+            let seen = rejections
+                .iter()
+                .any(|r| matches!(r, Rejection::Obstacle { name, .. } if *name == o.name));
+            if !seen && poly.intersects(&polygon(&o.vertices)) {
                 rejections.push(Rejection::Obstacle {
                     name: o.name.clone(),
                     segment: i,
@@ -679,6 +685,7 @@ fn motion_of(
     GripperMotion {
         grasp_type: kind.name(),
         heading_deg: heading,
+        direction_deg: norm360(heading + delta),
         waypoints,
         start_opening: w0,
         centre_offset: y_mid,

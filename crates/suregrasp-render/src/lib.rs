@@ -86,6 +86,7 @@
 //! ```
 
 mod layout;
+pub mod motion;
 pub mod poses;
 mod shrunk;
 mod simplify;
