@@ -7,6 +7,7 @@
 mod commands;
 mod documents;
 mod examples;
+mod execute;
 mod motions;
 mod output;
 mod partfile;
@@ -62,6 +63,9 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Check the diagrams against the physics simulation on sampled moves.
     Validate(validate::ValidateArgs),
+    /// Run a planned motion (`plan --setup --json`) in the physics simulation at the part's
+    /// real size, with errors drawn inside the plan's bounds.
+    Execute(execute::ExecuteArgs),
 }
 
 /// The diagram kinds as clap values: the core's names, each with its description.
@@ -223,6 +227,7 @@ fn main() -> ExitCode {
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),
         Command::Validate(a) => validate::validate(&a, &mut out),
+        Command::Execute(a) => execute::execute(&a, &mut out),
     };
     match result {
         Ok(code) => code,

@@ -284,6 +284,26 @@ impl Analysis {
     }
 }
 
+/// The reference note's bound (section 1, case A) on a finger's travel along its motion
+/// direction `delta` from first contact until a push that starts at plane orientation `from`
+/// has turned the part to `to` (the edge-flat line it settles at, unwrapped in the push's
+/// branch), the finger's friction angle at most `alpha` (degrees): `integral of (|t.p| + a^2 /
+/// d_min) dtheta / sin(delta)`, for every support distribution within the part's outline.
+/// `None` when the push passes an orientation where the friction cone holds the COF (case B:
+/// no bound known).
+pub fn push_travel_bound(
+    part: &crate::part::Part,
+    from: f64,
+    to: f64,
+    delta: f64,
+    alpha: f64,
+) -> Option<f64> {
+    Support::new(part)
+        .lever(from, to, alpha)
+        .ok()
+        .map(|l| l.advance / delta.to_radians().sin())
+}
+
 /// The push of one finger from its move: the push region holding it, and the lever
 /// integral from the worst start. `plane` is 1 or 2; `(delta, phi)` in that finger's frame.
 fn push_bound(

@@ -299,6 +299,13 @@ impl Setup {
     }
 }
 
+/// `true` when two simple polygons (vertex lists, either winding) overlap or touch: the
+/// physics check's obstacle test, the same predicate as the swept areas'.
+pub fn polygons_meet(a: &[[f64; 2]], b: &[[f64; 2]]) -> bool {
+    use geo::Intersects;
+    polygon(a).intersects(&polygon(b))
+}
+
 /// A `geo` polygon of these vertices (closed by geo).
 pub(crate) fn polygon(vertices: &[[f64; 2]]) -> geo::Polygon<f64> {
     geo::Polygon::new(

@@ -78,6 +78,7 @@
 //! }
 //! ```
 
+pub mod feet;
 pub mod squeeze;
 
 /// Rotation step, degrees.

@@ -66,6 +66,7 @@
 //! assert_eq!(r.fingers[0], Touch::Edge { edge: 0 });
 //! ```
 
+pub mod execute;
 pub mod mesh3d;
 pub mod push;
 pub mod squeeze;
