@@ -108,7 +108,7 @@ fn random_feet(p: &Part, rng: &mut impl Rng) -> Vec<([f64; 2], f64)> {
 }
 
 #[test]
-fn the_bound_holds_for_every_support_tried_and_the_two_foot_support_comes_closest() {
+fn the_bound_holds_for_every_support_tried() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(11);
     let mut parts = shipped();
     for seed in 0..3 {

@@ -305,8 +305,25 @@ mod tests {
                 }
                 assert!(s.max_over(t0, t1, gamma) >= mx - 1e-9);
                 assert!(s.max_over(t0, t1, gamma) <= mx + 1e-4);
+                // The smallest support sits at a kink (where the extreme vertex changes), so
+                // sampling misses it to first order: by at most the support's slope, at most
+                // `a` per radian, times half a step.
+                let lip = s.a * (0.5 * (t1 - t0) / 2000.0).to_radians();
                 assert!(s.min_over(t0, t1, gamma) <= mn + 1e-9);
-                assert!(s.min_over(t0, t1, gamma) >= mn - 1e-4);
+                assert!(s.min_over(t0, t1, gamma) >= mn - lip - 1e-9);
+                // And it is attained, tightly: the brute-force support at the kinks (where a
+                // smallest value at a kink is) or the sampled one (a smooth smallest value is
+                // missed only to second order).
+                let at_kinks = s
+                    .pieces(t0, t1, gamma)
+                    .iter()
+                    .flat_map(|pc| [pc.t0, pc.t1])
+                    .map(|t| brute(&p, t, gamma))
+                    .fold(mn, f64::min);
+                assert!(
+                    (s.min_over(t0, t1, gamma) - at_kinks).abs() < 1e-6,
+                    "{t0} {t1} {gamma}"
+                );
                 let d = s.max_difference(t0, t1, gamma, 1.7);
                 assert!(d >= md - 1e-9 && d <= md + 1e-4, "{d} {md}");
             }
