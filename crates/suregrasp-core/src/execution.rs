@@ -87,7 +87,7 @@ use crate::diagram::{DiagramKind, Label};
 use crate::numeric::norm360;
 use crate::plan::Candidate;
 use crate::setup::{polygon, Setup, SetupError};
-use geo::{ConvexHull, Intersects};
+use geo::Intersects;
 use serde::Serialize;
 use support::{Support, MINUS_N, MINUS_T, PLUS_N, PLUS_T};
 
@@ -721,15 +721,17 @@ fn motion_of(
     }
 }
 
-/// The convex hull of points, counter-clockwise, without the closing point.
+/// The convex hull of points, counter-clockwise, without the closing point (the part's own
+/// monotone chain with the exact orientation predicate: `geo`'s hull repeated a vertex when
+/// the swept boxes of a push straight across had collinear sides, giving a self-touching
+/// ring).
 fn hull(points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
-    let mp: geo::MultiPoint<f64> = points.map(|p| geo::Point::new(p[0], p[1])).collect();
-    let h = mp.convex_hull();
-    let mut v: Vec<[f64; 2]> = h.exterior().points().map(|p| [p.x(), p.y()]).collect();
-    if v.len() > 1 && v.first() == v.last() {
-        v.pop();
-    }
-    v
+    let pts: Vec<[f64; 2]> = points.collect();
+    let idx: Vec<usize> = (0..pts.len()).collect();
+    crate::part::convex_hull(&pts, &idx)
+        .into_iter()
+        .map(|i| pts[i])
+        .collect()
 }
 
 #[cfg(test)]

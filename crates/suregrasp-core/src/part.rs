@@ -554,7 +554,7 @@ fn bbox_diagonal(pts: &[[f64; 2]]) -> f64 {
 /// Andrew's monotone chain over the given indices, with the exact orientation predicate:
 /// counter-clockwise, exactly-collinear points dropped. Written here (not taken from `geo`)
 /// because we must keep each hull vertex's input index.
-fn convex_hull(pts: &[[f64; 2]], idx: &[usize]) -> Vec<usize> {
+pub(crate) fn convex_hull(pts: &[[f64; 2]], idx: &[usize]) -> Vec<usize> {
     let mut order: Vec<usize> = idx.to_vec();
     order.sort_by(|&a, &b| {
         pts[a][0]

@@ -103,14 +103,16 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
         x1 = x1.max(p[0]);
         y1 = y1.max(p[1]);
     }
-    // Obstacles are drawn where they are near (clipped to a margin around the motion).
+    // Obstacles are drawn where they are near: the view grows towards them by at most a
+    // margin around the motion (fixed before growing, so far obstacles cannot compound it).
     let pad = 0.15 * (x1 - x0).max(y1 - y0).max(1e-9);
+    let reach = [x0 - pad, y0 - pad, x1 + pad, y1 + pad];
     for o in &setup.obstacles {
         for p in &o.vertices {
-            x0 = x0.min(p[0].max(x0 - pad));
-            y0 = y0.min(p[1].max(y0 - pad));
-            x1 = x1.max(p[0].min(x1 + pad));
-            y1 = y1.max(p[1].min(y1 + pad));
+            x0 = x0.min(p[0].clamp(reach[0], reach[2]));
+            y0 = y0.min(p[1].clamp(reach[1], reach[3]));
+            x1 = x1.max(p[0].clamp(reach[0], reach[2]));
+            y1 = y1.max(p[1].clamp(reach[1], reach[3]));
         }
     }
     let pad = 0.06 * (x1 - x0).max(y1 - y0).max(1e-9);
@@ -149,10 +151,15 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
             "<polygon class=\"obstacle\" points=\"{}\" fill=\"#9e9e9e\" fill-opacity=\"0.55\" stroke=\"#424242\" stroke-width=\"1\"/>\n",
             pts_attr(&o.vertices)
         ));
-        let c = o
-            .vertices
-            .iter()
-            .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
+        // The label at the middle of the obstacle's visible part (its vertices clamped into
+        // the view, inset a little), so a long wall's name is not clipped away.
+        let inset = 0.04 * w.min(h);
+        let c = o.vertices.iter().fold([0.0, 0.0], |a, p| {
+            [
+                a[0] + p[0].clamp(x0 + inset, x1 - inset),
+                a[1] + p[1].clamp(y0 + inset, y1 - inset),
+            ]
+        });
         let nv = o.vertices.len() as f64;
         let q = xy([c[0] / nv, c[1] / nv]);
         s.push_str(&format!(

@@ -193,6 +193,10 @@ impl Support {
             let big_b = sx.atan2(cx).to_degrees();
             best = best.max(sinusoid_max(big_r, big_b, self.h1 + gamma, w[0], w[1]));
         }
+        if best == f64::NEG_INFINITY {
+            // A single orientation (no orientation uncertainty): no piece has a width.
+            best = self.at(t0, gamma) - k * self.at(t0, gamma + 180.0);
+        }
         best
     }
 
@@ -326,6 +330,23 @@ mod tests {
                 );
                 let d = s.max_difference(t0, t1, gamma, 1.7);
                 assert!(d >= md - 1e-9 && d <= md + 1e-4, "{d} {md}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_single_orientation_is_an_interval_too() {
+        // Without orientation uncertainty the intervals are points: every extreme is the
+        // support there (the offset-grasp's offset once came out -inf here).
+        let p = triangle();
+        let s = Support::new(&p);
+        for t in [0.0, -6.67, 100.0, 353.3] {
+            for gamma in [PLUS_T, PLUS_N, MINUS_T, MINUS_N] {
+                let v = brute(&p, t, gamma);
+                assert!((s.max_over(t, t, gamma) - v).abs() < 1e-9);
+                assert!((s.min_over(t, t, gamma) - v).abs() < 1e-9);
+                let d = v - 1.3 * brute(&p, t, gamma + 180.0);
+                assert!((s.max_difference(t, t, gamma, 1.3) - d).abs() < 1e-9);
             }
         }
     }

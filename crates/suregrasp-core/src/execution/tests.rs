@@ -139,14 +139,25 @@ fn finger_rect(w: &Waypoint, length: f64, thickness: f64, finger: u8) -> Vec<[f6
     vec![at(-h, a), at(h, a), at(h, b), at(-h, b)]
 }
 
-fn plans(xy: XyUncertainty) -> Vec<(Part, Setup, ExecutablePlan)> {
+/// No orientation, direction or friction uncertainty: every orientation interval is a point.
+const U0: Uncertainty = Uncertainty {
+    mu_min: 0.25,
+    mu_max: 0.25,
+    phi: 0.0,
+    ori: 0.0,
+    delta: 0.0,
+};
+
+/// Every test part's plan with motions, under `U` and under `U0`.
+fn plans(xy: XyUncertainty) -> Vec<(Part, Setup, ExecutablePlan, Uncertainty)> {
     parts()
         .into_iter()
-        .map(|p| {
+        .flat_map(|p| [(p.clone(), U), (p, U0)])
+        .map(|(p, u)| {
             let s = setup(xy, Closing::Both { speed_ratio: 1.0 });
-            let a = Analysis::new(&p, &Spec::under(U)).unwrap();
+            let a = Analysis::new(&p, &Spec::under(u)).unwrap();
             let ep = a.executable_plan(&s).unwrap();
-            (a.part().clone(), s, ep)
+            (a.part().clone(), s, ep, u)
         })
         .collect()
 }
@@ -163,7 +174,7 @@ fn the_start_opening_clears_every_pose_of_the_set() {
             angle: 40.0,
         },
     ] {
-        for (p, s, ep) in plans(xy) {
+        for (p, s, ep, u) in plans(xy) {
             let g = &s.gripper;
             for r in ep.ranked.iter().filter(|r| !r.motion.waypoints.is_empty()) {
                 let w = &r.motion.waypoints[0];
@@ -171,7 +182,7 @@ fn the_start_opening_clears_every_pose_of_the_set() {
                 let f2 = finger_rect(w, g.finger_length, g.finger_thickness, 2);
                 let mut closest = f64::INFINITY;
                 for _ in 0..300 {
-                    let dth = rng.sym(U.phi_total());
+                    let dth = rng.sym(u.phi_total());
                     let d = offset(&xy, g.positioning_error, &mut rng);
                     let part = posed(&p, &s.placement, dth, d);
                     assert!(
@@ -211,7 +222,7 @@ fn the_offset_decides_which_finger_touches_first() {
     // is sin of its own direction; the one whose gap closes first touches first.
     let mut rng = Lcg(5);
     let xy = XyUncertainty::Disk { radius: 1.0 };
-    for (p, s, ep) in plans(xy) {
+    for (p, s, ep, u) in plans(xy) {
         for r in &ep.ranked {
             let first = match r.kind {
                 "offset-grasp" => 1,
@@ -226,7 +237,7 @@ fn the_offset_decides_which_finger_touches_first() {
                 let part = posed(
                     &p,
                     &s.placement,
-                    rng.sym(U.phi_total()),
+                    rng.sym(u.phi_total()),
                     offset(&xy, s.gripper.positioning_error, &mut rng),
                 );
                 let ys: Vec<f64> = part
@@ -236,8 +247,8 @@ fn the_offset_decides_which_finger_touches_first() {
                 let g1 = ys.iter().copied().fold(f64::INFINITY, f64::min) + 0.5 * w.opening;
                 let g2 = 0.5 * w.opening - ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                 let d = r.candidate.mv.delta;
-                let s1 = (d + rng.sym(U.delta)).to_radians().sin();
-                let s2 = (d + rng.sym(U.delta)).to_radians().sin();
+                let s1 = (d + rng.sym(u.delta)).to_radians().sin();
+                let s2 = (d + rng.sym(u.delta)).to_radians().sin();
                 let (t1, t2) = (g1 / s1, g2 / s2);
                 assert!(
                     if first == 1 { t1 < t2 } else { t2 < t1 },
@@ -255,7 +266,7 @@ fn push_grasp_keeps_finger_2_off_and_travels_past_the_worst_push() {
     // The note, section 2 (d): during the push the opening exceeds every width the part
     // passes through; the travel covers the largest gap and the worst-case push.
     let (mut widths, mut travels) = (0, 0);
-    for (p, _, ep) in plans(XyUncertainty::Disk { radius: 1.0 }) {
+    for (p, _, ep, u) in plans(XyUncertainty::Disk { radius: 1.0 }) {
         let s = Support::new(&p);
         for r in ep.ranked.iter().filter(|r| r.kind == "push-grasp") {
             let m = &r.motion;
@@ -265,8 +276,8 @@ fn push_grasp_keeps_finger_2_off_and_travels_past_the_worst_push() {
             // The start's orientations in the push's branch (the push is unwrapped there).
             let phi = near(r.candidate.mv.phi, push.to_phi);
             let (lo, hi) = (
-                push.from_phi.min(push.to_phi).min(phi - U.phi_total()),
-                push.from_phi.max(push.to_phi).max(phi + U.phi_total()),
+                push.from_phi.min(push.to_phi).min(phi - u.phi_total()),
+                push.from_phi.max(push.to_phi).max(phi + u.phi_total()),
             );
             assert!(hi - lo < 180.0, "{}: one branch", p.name());
             for i in 0..=400 {
@@ -297,7 +308,7 @@ fn the_swept_areas_hold_the_fingers_all_along_the_motion() {
             (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]) >= -1e-9
         })
     };
-    for (_, s, ep) in plans(XyUncertainty::Disk { radius: 1.0 }) {
+    for (_, s, ep, _) in plans(XyUncertainty::Disk { radius: 1.0 }) {
         let g = &s.gripper;
         for r in &ep.ranked {
             let m = &r.motion;
@@ -314,7 +325,7 @@ fn the_swept_areas_hold_the_fingers_all_along_the_motion() {
                     };
                     for fi in [1, 2] {
                         for q in finger_rect(&w, g.finger_length, g.finger_thickness, fi) {
-                            assert!(inside(&m.swept[k], q), "{} segment {k}", r.kind);
+                            assert!(inside(&m.swept[k], q), "{} segment {k}: {q:?}", r.kind);
                         }
                     }
                 }
