@@ -102,7 +102,25 @@ struct Planned {
     bounds: Bounds,
     grasp_type: String,
     label: String,
+    label_json: Value,
     executable: bool,
+}
+
+/// A grasp label of the plan document (`{"plane1": {"edge": 1, ...}, "plane2": {"vertex":
+/// 3, ...}}`) as the text outputs write it: `(e1,V3)`.
+fn label_words(v: &Value) -> String {
+    let side = |k: &str| {
+        let s = v.get(k);
+        match (
+            s.and_then(|x| x.get("edge")).and_then(Value::as_u64),
+            s.and_then(|x| x.get("vertex")).and_then(Value::as_u64),
+        ) {
+            (Some(e), _) => format!("e{e}"),
+            (_, Some(n)) => format!("V{n}"),
+            _ => "?".into(),
+        }
+    };
+    format!("({},{})", side("plane1"), side("plane2"))
 }
 
 fn read_plan(path: &Path, rank: usize) -> Result<Planned> {
@@ -125,14 +143,15 @@ fn read_plan(path: &Path, rank: usize) -> Result<Planned> {
     let name = at(&v, "part.name", &label)?.as_str().unwrap_or("part");
     let (part, _) = Part::new(name, &vertices, Some(cof), mu)
         .map_err(|e| bad(format!("{label}: field \"part\": {e}")))?;
-    let (mu_max, u_phi, u_ori, u_delta) = match v.get("uncertainty") {
+    let (mu_min, mu_max, u_phi, u_ori, u_delta) = match v.get("uncertainty") {
         Some(_) => (
+            num(&v, "uncertainty.mu_min", &label)?,
             num(&v, "uncertainty.mu_max", &label)?,
             num(&v, "uncertainty.phi", &label)?,
             num(&v, "uncertainty.ori", &label)?,
             num(&v, "uncertainty.delta", &label)?,
         ),
-        None => (mu, 0.0, 0.0, 0.0),
+        None => (mu, mu, 0.0, 0.0, 0.0),
     };
     let s = "execution.setup";
     let xy = if at(&v, &format!("{s}.placement.xy"), &label)?
@@ -228,13 +247,14 @@ fn read_plan(path: &Path, rank: usize) -> Result<Planned> {
         ori: u_ori,
         gripper_phi: u_phi,
         delta: u_delta,
-        mu: [mu, mu_max],
+        mu: [mu_min, mu_max],
         positioning_error: num(&v, &format!("{s}.gripper.positioning_error"), &label)?,
     };
     Ok(Planned {
         exec,
         bounds,
-        label: at(&v, &format!("{c}.label"), &label)?.to_string(),
+        label: label_words(at(&v, &format!("{c}.label"), &label)?),
+        label_json: at(&v, &format!("{c}.label"), &label)?.clone(),
         executable: at(&v, &format!("{c}.executable"), &label)?
             .as_bool()
             .unwrap_or(false),
@@ -380,7 +400,7 @@ pub fn execute(a: &ExecuteArgs, out: &mut Out) -> Result<ExitCode> {
             schema: suregrasp_core::report::SCHEMA,
             kind: "execution",
             grasp_type: p.grasp_type.clone(),
-            label: serde_json::from_str(&p.label).unwrap_or(Value::Null),
+            label: p.label_json.clone(),
             error_scale: a.error_scale,
             seed: a.seed,
             settings,

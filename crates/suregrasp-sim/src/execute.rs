@@ -132,7 +132,8 @@ impl Draw {
     }
 }
 
-/// The harness's settings (values found to keep rapier 0.36 quasi-static, as [`crate::Settings`]).
+/// The harness's settings (values found to keep rapier 0.36 quasi-static, as [`crate::Settings`],
+/// with a lighter yaw inertia and a slower finger: see [`ExecSettings::yaw_inertia_factor`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ExecSettings {
     /// Time step, s.
@@ -143,7 +144,13 @@ pub struct ExecSettings {
     pub speed: f64,
     /// Closing speed of each finger in the grip, m/s.
     pub grip_speed: f64,
-    /// Yaw and tilt inertia factors (see the crate docs).
+    /// Yaw and tilt inertia factors (see the crate docs). Yaw x30 here, not the
+    /// [`crate::Settings`]' x100: at the parts' real size and x100 the part lagged the
+    /// quasi-static motion, its turn behind the finger, and slid instead (a rectangle's push
+    /// read 1.35 times the bound where the exact quasi-static push on the same feet,
+    /// `suregrasp_oracle::feet`, took 0.45); x30 with the finger at 1 cm/s agreed with x100 at
+    /// 0.5 cm/s to 0.01 of the bound on every shipped part, at a third of the time. (The lag
+    /// grows with inertia times speed squared.)
     pub yaw_inertia_factor: f64,
     /// ...
     pub tilt_inertia_factor: f64,
@@ -174,9 +181,9 @@ impl Default for ExecSettings {
         ExecSettings {
             dt: 1.0 / 240.0,
             solver_iterations: 8,
-            speed: 0.015,
+            speed: 0.01,
             grip_speed: 0.005,
-            yaw_inertia_factor: 100.0,
+            yaw_inertia_factor: 30.0,
             tilt_inertia_factor: 10.0,
             foot_height: 0.001,
             finger_band: [0.05, 0.25],
@@ -577,15 +584,25 @@ pub fn run(e: &Execution, d: &Draw, s: &ExecSettings) -> Result<ExecResult, SimE
             }
         }
     }
+    let ratio = |x: f64, bound: f64| {
+        if bound > 0.0 {
+            x / bound
+        } else if x <= s.touch_tol / u {
+            // A start already flat: nothing to push, nothing pushed.
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
     if let (Some(p), Some(x)) = (e.push, res.pushed) {
-        res.push_ratio = Some(x / p.bound);
+        res.push_ratio = Some(ratio(x, p.bound));
     }
     if let (Some(_), None, Some(p), Some(c0)) = (pf, res.pushed, e.push, contact) {
         // The push never ended before the grip (a squeeze whose second finger came last).
         let fi = usize::from(p.finger == 2);
         let travel = (faces[fi][0] - c0[0]).hypot(faces[fi][1] - c0[1]) / u;
         res.pushed = Some(settled_at.unwrap_or(travel));
-        res.push_ratio = Some(res.pushed.unwrap_or(0.0) / p.bound);
+        res.push_ratio = Some(ratio(res.pushed.unwrap_or(0.0), p.bound));
     }
 
     // The grip: close along the normals until sunk clamp_depth together, open to the light
@@ -634,6 +651,64 @@ pub fn run(e: &Execution, d: &Draw, s: &ExecSettings) -> Result<ExecResult, SimE
     res.held = gap(&pts, 0, faces[0]) <= tol && gap(&pts, 1, faces[1]) <= tol;
     res.success = res.held && res.phi_error_deg <= s.flat_tol_deg && phase == 2;
     Ok(res)
+}
+
+impl Execution {
+    /// The execution of motion `m` that the core planned for `part` (the analysis's part, in
+    /// the paper's numbering) in `setup`: its waypoints, its grasp, and the push to check
+    /// against its bound when one finger alone pushes first (push-grasp, offset-grasp).
+    pub fn planned(
+        part: &Part,
+        setup: &suregrasp_core::setup::Setup,
+        m: &suregrasp_core::execution::GripperMotion,
+    ) -> Execution {
+        let push = match m.pushes.as_slice() {
+            [p] => p.until_settled.map(|bound| PushToCheck {
+                finger: p.finger,
+                xi: p.to_phi,
+                bound,
+            }),
+            _ => None,
+        };
+        Execution {
+            part: part.clone(),
+            unit_m: setup.body.unit_m,
+            height: setup.body.height,
+            mass_kg: setup.body.mass_kg,
+            finger_length: setup.gripper.finger_length,
+            finger_thickness: setup.gripper.finger_thickness,
+            waypoints: m
+                .waypoints
+                .iter()
+                .map(|w| Waypoint {
+                    centre: w.centre,
+                    heading_deg: w.heading_deg,
+                    opening: w.opening,
+                })
+                .collect(),
+            final_phi: m.final_state.final_phi,
+            push,
+            obstacles: setup.obstacles.iter().map(|o| o.vertices.clone()).collect(),
+        }
+    }
+}
+
+impl Bounds {
+    /// The bounds a plan promises to hold under: `setup`'s placement and positioning error,
+    /// the uncertainty `u` it was planned under.
+    pub fn planned(
+        setup: &suregrasp_core::setup::Setup,
+        u: &suregrasp_core::uncertainty::Uncertainty,
+    ) -> Bounds {
+        Bounds {
+            placement: setup.placement.clone(),
+            ori: u.ori,
+            gripper_phi: u.phi,
+            delta: u.delta,
+            mu: [u.mu_min, u.mu_max],
+            positioning_error: setup.gripper.positioning_error,
+        }
+    }
 }
 
 /// The bounds an execution's draws stay within (the plan's: its uncertainty and the setup).
