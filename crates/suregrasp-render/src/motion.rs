@@ -121,7 +121,7 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
     let px = 760.0;
     let k = px / w; // pixels per unit
     let plot_h = h * k;
-    let text_lines = 4 + m.rejections.len();
+    let text_lines = 5 + m.rejections.len();
     let head = 30.0;
     let foot = 18.0 * text_lines as f64 + 16.0;
     let total_h = head + plot_h + foot;
@@ -146,7 +146,17 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
     s.push_str(&format!(
         "<clipPath id=\"plot\"><rect x=\"0\" y=\"{head}\" width=\"{px:.0}\" height=\"{plot_h:.2}\"/></clipPath>\n<g clip-path=\"url(#plot)\">\n"
     ));
+    let mut unseen = Vec::new();
     for o in &setup.obstacles {
+        let (ox0, oy0, ox1, oy1) = o.vertices.iter().fold(
+            (f64::MAX, f64::MAX, f64::MIN, f64::MIN),
+            |(a, b, c, d), p| (a.min(p[0]), b.min(p[1]), c.max(p[0]), d.max(p[1])),
+        );
+        if ox1 < x0 || ox0 > x1 || oy1 < y0 || oy0 > y1 {
+            // Outside the view: named in the legend instead.
+            unseen.push(o.name.as_str());
+            continue;
+        }
         s.push_str(&format!(
             "<polygon class=\"obstacle\" points=\"{}\" fill=\"#9e9e9e\" fill-opacity=\"0.55\" stroke=\"#424242\" stroke-width=\"1\"/>\n",
             pts_attr(&o.vertices)
@@ -184,6 +194,38 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
         "<polygon class=\"part\" points=\"{}\" fill=\"#1f4e9c\" fill-opacity=\"0.25\" stroke=\"#1f4e9c\" stroke-width=\"1.5\"/>\n",
         pts_attr(&outline)
     ));
+    // The part in its grasp at the grip: turned so e1 has the final heading, its COF `across`
+    // from finger #1's face and in the middle of where it may be along the fingers.
+    if let Some(grip) = m.waypoints.last() {
+        let f = &m.final_state;
+        let (sh, ch) = grip.heading_deg.to_radians().sin_cos();
+        let along = 0.5 * (f.along[0] + f.along[1]);
+        let across = f.across - 0.5 * grip.opening;
+        let c_end = [
+            grip.centre[0] + along * ch - across * sh,
+            grip.centre[1] + along * sh + across * ch,
+        ];
+        let (v0, v1) = (part.vertex(0), part.vertex(1));
+        let turn =
+            (f.part_heading_deg - (v1[1] - v0[1]).atan2(v1[0] - v0[0]).to_degrees()).to_radians();
+        let (st, ct) = turn.sin_cos();
+        let pc = part.cof();
+        let end: Vec<[f64; 2]> = part
+            .vertices()
+            .iter()
+            .map(|v| {
+                let r = [v[0] - pc[0], v[1] - pc[1]];
+                [
+                    c_end[0] + ct * r[0] - st * r[1],
+                    c_end[1] + st * r[0] + ct * r[1],
+                ]
+            })
+            .collect();
+        s.push_str(&format!(
+            "<polygon class=\"part-final\" points=\"{}\" fill=\"none\" stroke=\"#1f4e9c\" stroke-width=\"1.2\" stroke-dasharray=\"6 3\"/>\n",
+            pts_attr(&end)
+        ));
+    }
     let c = xy(cof);
     s.push_str(&format!(
         "<circle class=\"cof\" cx=\"{:.2}\" cy=\"{:.2}\" r=\"3\" fill=\"none\" stroke=\"#1f4e9c\"/><path d=\"M{:.2},{:.2}h6M{:.2},{:.2}v6\" stroke=\"#1f4e9c\"/>\n",
@@ -252,8 +294,18 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
             m.push_length.map_or("unbounded".into(), |x| format!("{x:.2}")),
             m.travel.map_or("unbounded".into(), |x| format!("{x:.2}"))
         ),
-        "blue: the part at its nominal pose (filled), every place it may be at the start (dotted);".to_string(),
+        "blue: the part at its nominal pose (filled), every place it may be at the start (dotted), grasped at the grip (dashed);".to_string(),
         "red: finger #1, green: finger #2, at the start (solid) and the grip (dashed); orange: the swept area; purple: the worst-case push".to_string(),
+        if setup.obstacles.is_empty() {
+            "grey: obstacles (none in the setup)".to_string()
+        } else if unseen.is_empty() {
+            "grey: obstacles".to_string()
+        } else {
+            format!(
+                "grey: obstacles; out of the view (farther than 15 % of the motion's size): {}",
+                unseen.join(", ")
+            )
+        },
         if m.executable() {
             "executable".to_string()
         } else {
