@@ -328,3 +328,70 @@ pub fn motion_svg(part: &Part, setup: &Setup, m: &GripperMotion, title: &str) ->
     s.push_str("</svg>\n");
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use suregrasp_core::analysis::{Analysis, Spec};
+    use suregrasp_core::setup::{Body, Closing, Gripper, Obstacle, Placement, XyUncertainty};
+
+    #[test]
+    fn the_drawing_has_every_layer_and_names_obstacles_it_cannot_show() {
+        let (tri, _) = Part::new(
+            "triangle",
+            &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]],
+            Some([2.6, 1.0]),
+            0.25,
+        )
+        .unwrap();
+        let a = Analysis::new(&tri, &Spec::nominal(&tri)).unwrap();
+        let near = Obstacle {
+            name: "near".into(),
+            vertices: vec![[20.0, -5.0], [25.0, -5.0], [25.0, 5.0], [20.0, 5.0]],
+        };
+        let far = Obstacle {
+            name: "far".into(),
+            vertices: vec![[500.0, 500.0], [510.0, 500.0], [505.0, 510.0]],
+        };
+        let setup = Setup {
+            gripper: Gripper {
+                max_opening: 20.0,
+                finger_length: 30.0,
+                finger_thickness: 1.0,
+                closing: Closing::Both { speed_ratio: 1.0 },
+                positioning_error: 0.2,
+            },
+            placement: Placement {
+                x: 0.0,
+                y: 0.0,
+                theta: 0.0,
+                xy: XyUncertainty::Disk { radius: 0.5 },
+            },
+            obstacles: vec![near, far],
+            body: Body {
+                unit_m: 0.01,
+                height: 2.0,
+                mass_kg: 0.05,
+            },
+        };
+        let ep = a.executable_plan(&setup).unwrap();
+        let m = &ep.ranked[0].motion;
+        let svg = motion_svg(&tri, &setup, m, "t");
+        for class in [
+            "swept",
+            "part-set",
+            "part-final",
+            "finger-start",
+            "finger-end",
+            "obstacle",
+        ] {
+            assert!(svg.contains(&format!("class=\"{class}\"")), "{class}");
+        }
+        // One obstacle drawn (the near one), the far one named as out of the view; the view
+        // did not grow to it.
+        assert_eq!(svg.matches("class=\"obstacle\"").count(), 1);
+        assert!(svg.contains("out of the view (farther than 15 % of the motion's size): far"));
+        // (Grown to it, the view would be some 500 units wide and its scale bar 100 units.)
+        assert!(svg.contains(">10 units</text>"), "{svg}");
+    }
+}
