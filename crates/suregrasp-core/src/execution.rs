@@ -662,27 +662,27 @@ fn motion_of(
         }
     }
 
-    // The part's start set: the part at every orientation of Theta (1-degree steps, grown by
-    // what the step can miss) over the position set's outline.
+    // The part's start set: the hull of the part at every orientation of Theta (1-degree
+    // steps), plus the position set grown by what a step can miss (a Minkowski sum of convex
+    // polygons, linear in their sizes, so a huge part costs its rotated copies' hull only).
     let steps = ((t1 - t0) / 1.0).ceil().max(1.0) as usize;
     let miss = s.a * (0.5 * (t1 - t0) / steps as f64).to_radians();
-    let xy = pl.xy.outline([0.0, 0.0]);
-    let mut pts = Vec::new();
-    for i in 0..=steps {
+    let turned = hull((0..=steps).flat_map(|i| {
         let th = t0 + (t1 - t0) * i as f64 / steps as f64;
-        for v in 0..part.len() {
-            let q = s.point(v, th);
-            for d in &xy {
-                // The position set is in the table frame: its offset in the gripper frame.
-                let dt = d[0] * tv[0] + d[1] * tv[1];
-                let dn = d[0] * nv[0] + d[1] * nv[1];
-                for e in [[-miss, -miss], [miss, -miss], [miss, miss], [-miss, miss]] {
-                    pts.push(to_table([q[0] + dt + e[0], q[1] + dn + e[1]]));
-                }
-            }
-        }
-    }
-    let part_set = hull(pts.into_iter());
+        (0..part.len()).map(move |v| s.point(v, th))
+    }))
+    .into_iter()
+    .map(to_table)
+    .collect::<Vec<_>>();
+    let grown = hull(pl.xy.outline([0.0, 0.0]).into_iter().flat_map(|d| {
+        [[-miss, -miss], [miss, -miss], [miss, miss], [-miss, miss]].map(|e| {
+            [
+                d[0] + e[0] * tv[0] + e[1] * nv[0],
+                d[1] + e[0] * tv[1] + e[1] * nv[1],
+            ]
+        })
+    }));
+    let part_set = minkowski(&turned, &grown);
 
     // Where the COF is along the fingers at the end, relative to their middle: its start
     // error, the kinematic drift and the push's rotation terms (the squeeze turns the part
@@ -732,6 +732,51 @@ fn hull(points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
         .into_iter()
         .map(|i| pts[i])
         .collect()
+}
+
+/// The Minkowski sum of two convex counter-clockwise polygons (no repeated vertices): their
+/// edges merged by direction from both lowest vertices, O(n + m).
+fn minkowski(a: &[[f64; 2]], b: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let lowest = |p: &[[f64; 2]]| {
+        (0..p.len())
+            .min_by(|&i, &j| {
+                p[i][1]
+                    .total_cmp(&p[j][1])
+                    .then(p[i][0].total_cmp(&p[j][0]))
+            })
+            .unwrap_or(0)
+    };
+    let (ia, ib) = (lowest(a), lowest(b));
+    let (n, m) = (a.len(), b.len());
+    let at = |p: &[[f64; 2]], s: usize, k: usize| p[(s + k) % p.len()];
+    let edge = |p: &[[f64; 2]], s: usize, k: usize| {
+        let (u, v) = (at(p, s, k), at(p, s, k + 1));
+        [v[0] - u[0], v[1] - u[1]]
+    };
+    let (mut i, mut j) = (0, 0);
+    let mut out = Vec::with_capacity(n + m);
+    while i < n || j < m {
+        let (pa, pb) = (at(a, ia, i), at(b, ib, j));
+        out.push([pa[0] + pb[0], pa[1] + pb[1]]);
+        let cross = if i < n && j < m {
+            let (ea, eb) = (edge(a, ia, i), edge(b, ib, j));
+            ea[0] * eb[1] - ea[1] * eb[0]
+        } else {
+            0.0
+        };
+        if j == m || (i < n && cross > 0.0) {
+            i += 1;
+        } else if i == n || cross < 0.0 {
+            j += 1;
+        } else {
+            i += 1;
+            j += 1;
+        }
+    }
+    out
 }
 
 #[cfg(test)]

@@ -123,16 +123,19 @@ impl XyUncertainty {
         }
     }
 
-    /// The outline of the set around `centre` (a disk as a 64-gon through its circle, so it
-    /// covers it up to 0.12 % of the radius), counter-clockwise.
+    /// The outline of the set around `centre`, counter-clockwise: a box exactly, a disk as the
+    /// 64-gon circumscribing its circle (so it holds the disk; its corners reach 0.12 % beyond).
     pub fn outline(&self, centre: [f64; 2]) -> Vec<[f64; 2]> {
         match *self {
-            XyUncertainty::Disk { radius } => (0..64)
-                .map(|i| {
-                    let a = i as f64 * std::f64::consts::TAU / 64.0;
-                    [centre[0] + radius * a.cos(), centre[1] + radius * a.sin()]
-                })
-                .collect(),
+            XyUncertainty::Disk { radius } => {
+                let r = radius / (std::f64::consts::PI / 64.0).cos();
+                (0..64)
+                    .map(|i| {
+                        let a = (i as f64 + 0.5) * std::f64::consts::TAU / 64.0;
+                        [centre[0] + r * a.cos(), centre[1] + r * a.sin()]
+                    })
+                    .collect()
+            }
             XyUncertainty::Box { half, angle } => {
                 let (s, c) = angle.to_radians().sin_cos();
                 [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]
@@ -366,6 +369,14 @@ mod tests {
                 .map(|p| p[0] * u[0] + p[1] * u[1])
                 .fold(f64::MIN, f64::max);
             assert!((best - s.placement.xy.half_width(u)).abs() < 1e-12);
+        }
+        // A disk's outline holds the disk: every edge's line is at least the radius away.
+        let d = XyUncertainty::Disk { radius: 2.0 }.outline([1.0, 1.0]);
+        for i in 0..d.len() {
+            let (a, b) = (d[i], d[(i + 1) % d.len()]);
+            let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+            let dist = ((b[0] - a[0]) * (1.0 - a[1]) - (b[1] - a[1]) * (1.0 - a[0])) / len;
+            assert!(dist >= 2.0 - 1e-12 && dist < 2.0 + 1e-9, "{dist}");
         }
     }
 

@@ -192,6 +192,24 @@ fn the_start_opening_clears_every_pose_of_the_set() {
                         r.kind,
                         r.candidate.label
                     );
+                    // Every sampled place of the part is inside the start set drawn.
+                    for _ in 0..50 {
+                        let dth = rng.sym(u.ori);
+                        let part = posed(&p, &s.placement, dth, offset(&xy, 0.0, &mut rng));
+                        let set = &r.motion.part_set;
+                        for q in &part {
+                            assert!(
+                                (0..set.len()).all(|i| {
+                                    let (a, b) = (set[i], set[(i + 1) % set.len()]);
+                                    (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])
+                                        >= -1e-9
+                                }),
+                                "{} {}: a place outside the start set",
+                                p.name(),
+                                r.kind
+                            );
+                        }
+                    }
                     // How close the worst sample came.
                     let (sh, ch) = w.heading_deg.to_radians().sin_cos();
                     for q in &part {
@@ -428,4 +446,32 @@ fn the_pushing_distance_reproduces_the_reference_notes_square_rows() {
     assert!((push_travel_bound(&sq, 30.0, 0.0, 90.0, 0.0).unwrap() - s_max).abs() < 1e-9);
     // A start in the friction cone's reach of the COF has no bound (case B).
     assert!(push_travel_bound(&sq, 50.0, 90.0, 90.0, alpha).is_none());
+}
+
+#[test]
+fn the_minkowski_sum_is_the_hull_of_all_pairwise_sums() {
+    let mut rng = Lcg(17);
+    for _ in 0..50 {
+        let poly = |rng: &mut Lcg, k: usize| hull((0..k).map(|_| [rng.sym(5.0), rng.sym(3.0)]));
+        let (a, b) = (poly(&mut rng, 9), poly(&mut rng, 6));
+        let sum = minkowski(&a, &b);
+        let brute = hull(
+            a.iter()
+                .flat_map(|p| b.iter().map(move |q| [p[0] + q[0], p[1] + q[1]])),
+        );
+        // Same convex polygon: every brute vertex is on or inside the sum, and every vertex of
+        // the sum is a pairwise sum inside the brute hull.
+        let inside = |poly: &[[f64; 2]], q: [f64; 2]| {
+            (0..poly.len()).all(|i| {
+                let (u, v) = (poly[i], poly[(i + 1) % poly.len()]);
+                (v[0] - u[0]) * (q[1] - u[1]) - (v[1] - u[1]) * (q[0] - u[0]) >= -1e-9
+            })
+        };
+        assert!(brute.iter().all(|&q| inside(&sum, q)));
+        assert!(sum.iter().all(|&q| inside(&brute, q)));
+    }
+    // A box plus a box with parallel edges: the collinear merge keeps four corners' worth.
+    let sq = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let s = minkowski(&sq, &sq);
+    assert_eq!(s, vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]);
 }
