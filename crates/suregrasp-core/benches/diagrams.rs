@@ -95,5 +95,57 @@ fn plans(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, push, all, plans);
+/// The plan with every candidate's motion for a setup (issue 11: start opening, offsets,
+/// worst-case pushes, finger length, swept areas against two obstacles, the start set), against
+/// the nominal plan above: the motions must not change its order of cost.
+fn motions(c: &mut Criterion) {
+    use suregrasp_core::setup::{Body, Closing, Gripper, Obstacle, Placement, Setup, XyUncertainty};
+    let setup = Setup {
+        gripper: Gripper {
+            max_opening: 30.0,
+            finger_length: 40.0,
+            finger_thickness: 1.0,
+            closing: Closing::Both { speed_ratio: 1.0 },
+            positioning_error: 0.1,
+        },
+        placement: Placement {
+            x: 40.0,
+            y: 30.0,
+            theta: 20.0,
+            xy: XyUncertainty::Disk { radius: 0.5 },
+        },
+        obstacles: vec![
+            Obstacle {
+                name: "wall".into(),
+                vertices: vec![[0.0, 70.0], [100.0, 70.0], [100.0, 75.0], [0.0, 75.0]],
+            },
+            Obstacle {
+                name: "box".into(),
+                vertices: vec![[80.0, 0.0], [95.0, 0.0], [95.0, 20.0], [80.0, 20.0]],
+            },
+        ],
+        body: Body {
+            unit_m: 0.01,
+            height: 2.0,
+            mass_kg: 0.1,
+        },
+    };
+    let mut g = c.benchmark_group("plan_with_motions");
+    g.sample_size(10);
+    for n in SIZES {
+        let part = random_convex(n, 7);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &part, |b, p| {
+            b.iter(|| {
+                Analysis::new(std::hint::black_box(p), &Spec::nominal(p))
+                    .unwrap()
+                    .executable_plan(&setup)
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, push, all, plans, motions);
 criterion_main!(benches);
