@@ -104,6 +104,8 @@ struct Planned {
     label: String,
     label_json: Value,
     executable: bool,
+    /// The plan's residual: where the COF may end along the fingers.
+    along: [f64; 2],
 }
 
 /// A grasp label of the plan document (`{"plane1": {"edge": 1, ...}, "plane2": {"vertex":
@@ -255,6 +257,7 @@ fn read_plan(path: &Path, rank: usize) -> Result<Planned> {
         bounds,
         label: label_words(at(&v, &format!("{c}.label"), &label)?),
         label_json: at(&v, &format!("{c}.label"), &label)?.clone(),
+        along: point(&v, &format!("{c}.motion.final.along"), &label)?,
         executable: at(&v, &format!("{c}.executable"), &label)?
             .as_bool()
             .unwrap_or(false),
@@ -280,6 +283,9 @@ struct Summary {
     unsettled_pushes: usize,
     finger_end_touches: usize,
     obstacle_touches: usize,
+    /// Executions whose COF ended outside the plan's residual along the fingers (beyond a
+    /// touch tolerance of 0.02 units for the grip's penetration).
+    outside_residual: usize,
     wall_s: f64,
 }
 
@@ -376,11 +382,15 @@ pub fn execute(a: &ExecuteArgs, out: &mut Out) -> Result<ExitCode> {
             .iter()
             .filter(|(_, s)| s.result.obstacle.is_some())
             .count(),
+        outside_residual: samples
+            .iter()
+            .filter(|(_, s)| !(p.along[0] - 0.02..=p.along[1] + 0.02).contains(&s.result.cof_along))
+            .count(),
         wall_s,
     };
     let f = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.3}"));
     out.line(&format!(
-        "{} {} of {}: {}/{} succeeded ({:.1} %), largest push / bound {} (adversarial feet {}), bound {}, unsettled pushes {}, finger-end touches {}, obstacle touches {}, {:.1} s on {jobs} threads",
+        "{} {} of {}: {}/{} succeeded ({:.1} %), largest push / bound {} (adversarial feet {}), bound {}, unsettled pushes {}, finger-end touches {}, obstacle touches {}, outside the residual along the fingers {}, {:.1} s on {jobs} threads",
         p.grasp_type,
         p.label,
         p.exec.part.name(),
@@ -393,6 +403,7 @@ pub fn execute(a: &ExecuteArgs, out: &mut Out) -> Result<ExitCode> {
         summary.unsettled_pushes,
         summary.finger_end_touches,
         summary.obstacle_touches,
+        summary.outside_residual,
         wall_s
     ))?;
     if let Some(path) = &a.json {

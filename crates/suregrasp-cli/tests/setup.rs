@@ -136,6 +136,7 @@ fn execute_confirms_the_recommended_motion_and_refuses_what_is_not_a_plan() {
     assert_eq!(sm["succeeded"], 6);
     assert_eq!(sm["finger_end_touches"], 0);
     assert_eq!(sm["obstacle_touches"], 0);
+    assert_eq!(sm["outside_residual"], 0);
     assert!(sm["largest_push_ratio"].as_f64().unwrap() <= 1.0);
     assert_eq!(v["executions"].as_array().unwrap().len(), 6);
     // The same seed gives the same draws.

@@ -99,7 +99,9 @@ fn plans(c: &mut Criterion) {
 /// worst-case pushes, finger length, swept areas against two obstacles, the start set), against
 /// the nominal plan above: the motions must not change its order of cost.
 fn motions(c: &mut Criterion) {
-    use suregrasp_core::setup::{Body, Closing, Gripper, Obstacle, Placement, Setup, XyUncertainty};
+    use suregrasp_core::setup::{
+        Body, Closing, Gripper, Obstacle, Placement, Setup, XyUncertainty,
+    };
     let setup = Setup {
         gripper: Gripper {
             max_opening: 30.0,

@@ -221,6 +221,9 @@ pub struct ExecResult {
     pub end_touch: bool,
     /// The first obstacle touched, by index.
     pub obstacle: Option<usize>,
+    /// Where the COF ended along the fingers (units, along finger #1's face), relative to the
+    /// last waypoint's centre as planned (the plan's residual `final.along` bounds it).
+    pub cof_along: f64,
     /// Simulation steps.
     pub steps: usize,
 }
@@ -497,6 +500,7 @@ pub fn run(e: &Execution, d: &Draw, s: &ExecSettings) -> Result<ExecResult, SimE
         unsettled_push: false,
         end_touch: false,
         obstacle: None,
+        cof_along: 0.0,
         steps: 0,
     };
     let settle = (s.settle_s / s.dt).ceil() as usize;
@@ -650,6 +654,15 @@ pub fn run(e: &Execution, d: &Draw, s: &ExecSettings) -> Result<ExecResult, SimE
     let tol = s.touch_tol + s.relax_depth;
     res.held = gap(&pts, 0, faces[0]) <= tol && gap(&pts, 1, faces[1]) <= tol;
     res.success = res.held && res.phi_error_deg <= s.flat_tol_deg && phase == 2;
+    let (sy, cy) = pose.2.sin_cos();
+    let cof_now = [
+        pose.0 + cy * cof[0] - sy * cof[1],
+        pose.1 + sy * cof[0] + cy * cof[1],
+    ];
+    let last = e.waypoints[e.waypoints.len() - 1];
+    let (sl, cl) = last.heading_deg.to_radians().sin_cos();
+    res.cof_along =
+        ((cof_now[0] - last.centre[0] * u) * cl + (cof_now[1] - last.centre[1] * u) * sl) / u;
     Ok(res)
 }
 

@@ -120,8 +120,9 @@ fn uncertainty(p: &Part) -> Uncertainty {
     }
 }
 
-/// The recommended motion of `p` under its uncertainty, with its margin.
-fn planned(p: &Part) -> Option<(Execution, Bounds, f64, &'static str)> {
+/// The recommended motion of `p` under its uncertainty, with its margin, its kind and its
+/// residual along the fingers.
+fn planned(p: &Part) -> Option<(Execution, Bounds, f64, &'static str, [f64; 2])> {
     let u = uncertainty(p);
     let a = Analysis::new(p, &Spec::under(u)).unwrap();
     let s = setup();
@@ -132,6 +133,7 @@ fn planned(p: &Part) -> Option<(Execution, Bounds, f64, &'static str)> {
         Bounds::planned(&s, &u),
         best.candidate.margin_deg,
         best.kind,
+        best.motion.final_state.along,
     ))
 }
 
@@ -149,7 +151,7 @@ fn planned_motions_succeed_with_errors_inside_their_bounds() {
     parts.extend((0..2).map(|k| random_convex(40 + k)));
     let (mut checked, mut worst) = (0, 0.0_f64);
     for p in &parts {
-        let Some((e, b, margin, kind)) = planned(p) else {
+        let Some((e, b, margin, kind, along)) = planned(p) else {
             // The octagon (mu 1, friction angle 45 deg): every push from a start off its
             // edge-flat line has the friction cone holding the COF (case B), so no bound.
             println!("{}: no executable motion", p.name());
@@ -169,13 +171,29 @@ fn planned_motions_succeed_with_errors_inside_their_bounds() {
                 e.push
             );
             worst = worst.max(r.push_ratio.unwrap_or(0.0));
+            // The COF ends where the plan's residual says, along the fingers (with the grip's
+            // penetration and hold, a touch tolerance).
+            assert!(
+                along[0] - 0.02 <= r.cof_along && r.cof_along <= along[1] + 0.02,
+                "{} {kind} run {i}: the COF ended {} along the fingers, outside {along:?}",
+                p.name(),
+                r.cof_along
+            );
         }
+        let ends: Vec<f64> = runs
+            .iter()
+            .map(|(_, r)| r.as_ref().unwrap().cof_along)
+            .collect();
         println!(
-            "{} {kind}: 12/12, largest push / bound {:.3}",
+            "{} {kind}: 12/12, largest push / bound {:.3}, COF along the fingers {:.3} to {:.3} within {:.3} to {:.3}",
             p.name(),
             runs.iter()
                 .filter_map(|(_, r)| r.as_ref().unwrap().push_ratio)
-                .fold(0.0, f64::max)
+                .fold(0.0, f64::max),
+            ends.iter().copied().fold(f64::INFINITY, f64::min),
+            ends.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            along[0],
+            along[1]
         );
         checked += 1;
     }
@@ -190,7 +208,7 @@ fn errors_beyond_the_bounds_make_failures_appear() {
     // direction 8, the COF 2 units off, the friction outside its interval.
     let mut failures = 0;
     for p in &shipped()[1..3] {
-        let (e, b, _, _) = planned(p).unwrap();
+        let (e, b, _, _, _) = planned(p).unwrap();
         let runs = run_many(&e, &b, 12, 3, 4.0, 2, &ExecSettings::default(), &|| {});
         failures += runs
             .iter()
