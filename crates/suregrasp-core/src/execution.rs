@@ -280,7 +280,9 @@ impl Analysis {
     /// The motion of candidate `c` of grasp type `kind` (a kind of [`crate::plan::GRASP_TYPES`])
     /// for `setup` (assumed valid).
     pub fn motion(&self, setup: &Setup, kind: DiagramKind, c: &Candidate) -> GripperMotion {
-        motion_of(self, &Support::new(self.part()), setup, kind, c)
+        let s = Support::new(self.part());
+        let set = start_set(self.part(), &s, setup, self.spec().uncertainty.phi_total());
+        motion_of(self, &s, setup, &set, kind, c)
     }
 }
 
@@ -386,6 +388,7 @@ fn motion_of(
     a: &Analysis,
     s: &Support,
     setup: &Setup,
+    part_set: &[[f64; 2]],
     kind: DiagramKind,
     c: &Candidate,
 ) -> GripperMotion {
@@ -662,27 +665,7 @@ fn motion_of(
         }
     }
 
-    // The part's start set: the hull of the part at every orientation of Theta (1-degree
-    // steps), plus the position set grown by what a step can miss (a Minkowski sum of convex
-    // polygons, linear in their sizes, so a huge part costs its rotated copies' hull only).
-    let steps = ((t1 - t0) / 1.0).ceil().max(1.0) as usize;
-    let miss = s.a * (0.5 * (t1 - t0) / steps as f64).to_radians();
-    let turned = hull((0..=steps).flat_map(|i| {
-        let th = t0 + (t1 - t0) * i as f64 / steps as f64;
-        (0..part.len()).map(move |v| s.point(v, th))
-    }))
-    .into_iter()
-    .map(to_table)
-    .collect::<Vec<_>>();
-    let grown = hull(pl.xy.outline([0.0, 0.0]).into_iter().flat_map(|d| {
-        [[-miss, -miss], [miss, -miss], [miss, miss], [-miss, miss]].map(|e| {
-            [
-                d[0] + e[0] * tv[0] + e[1] * nv[0],
-                d[1] + e[0] * tv[1] + e[1] * nv[1],
-            ]
-        })
-    }));
-    let part_set = minkowski(&turned, &grown);
+    let part_set = part_set.to_vec();
 
     // Where the COF is along the fingers at the end, relative to their middle: its start
     // error, the kinematic drift and the push's rotation terms (the squeeze turns the part
@@ -732,6 +715,36 @@ fn hull(points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
         .into_iter()
         .map(|i| pts[i])
         .collect()
+}
+
+/// Every place the part may be at the start, in the table frame (the same for every
+/// candidate: the part turned about its COF by up to `spread` either way from its nominal
+/// pose, its COF anywhere in the position set): the hull of the part at 1-degree steps, plus
+/// the position set grown by what a step can miss (a square of that half-size), as a
+/// Minkowski sum of convex polygons (linear in their sizes).
+fn start_set(part: &crate::part::Part, s: &Support, setup: &Setup, spread: f64) -> Vec<[f64; 2]> {
+    let pl = &setup.placement;
+    let cof = pl.to_table(part.cof());
+    let pc = part.cof();
+    let steps = (2.0 * spread).ceil().max(1.0) as usize;
+    let miss = s.a * (spread / steps as f64).to_radians();
+    let turned = hull((0..=steps).flat_map(|i| {
+        let (sn, cs) = (pl.theta - spread + 2.0 * spread * i as f64 / steps as f64)
+            .to_radians()
+            .sin_cos();
+        part.vertices().iter().map(move |v| {
+            let r = [v[0] - pc[0], v[1] - pc[1]];
+            [
+                cof[0] + cs * r[0] - sn * r[1],
+                cof[1] + sn * r[0] + cs * r[1],
+            ]
+        })
+    }));
+    let grown = hull(pl.xy.outline([0.0, 0.0]).into_iter().flat_map(|d| {
+        [[-miss, -miss], [miss, -miss], [miss, miss], [-miss, miss]]
+            .map(|e| [d[0] + e[0], d[1] + e[1]])
+    }));
+    minkowski(&turned, &grown)
 }
 
 /// The Minkowski sum of two convex counter-clockwise polygons (no repeated vertices): their

@@ -3,7 +3,7 @@
 //! then the worst-case push length, then the plan's firmness and balance; the rejected ones
 //! after them, in the plan's order, each with its reasons.
 
-use super::{motion_of, GripperMotion, Support};
+use super::{motion_of, start_set, GripperMotion, Support};
 use crate::analysis::Analysis;
 use crate::decision::{decide, Decider};
 use crate::diagram::DiagramKind;
@@ -71,6 +71,8 @@ fn order(a: &Ranked, b: &Ranked, step: f64) -> (Ordering, Option<Decider>) {
 pub(super) fn executable_plan(a: &Analysis, setup: &Setup) -> ExecutablePlan {
     let plan = a.plan();
     let s = Support::new(a.part());
+    // The part's start set is the candidates' common one (table frame): once.
+    let set = start_set(a.part(), &s, setup, a.spec().uncertainty.phi_total());
     let mut all: Vec<Ranked> = plan
         .ranked()
         .into_iter()
@@ -79,7 +81,7 @@ pub(super) fn executable_plan(a: &Analysis, setup: &Setup) -> ExecutablePlan {
             Ranked {
                 kind,
                 candidate: c.clone(),
-                motion: motion_of(a, &s, setup, k, c),
+                motion: motion_of(a, &s, setup, &set, k, c),
                 rank: 0,
             }
         })
