@@ -4,10 +4,12 @@
 //! Exit codes: 0 success; 1 failure while writing output (or some items of a batch failed);
 //! 2 bad input (a part file, a command-line value, or a usage error reported by clap).
 
+mod batch;
 mod commands;
 mod documents;
 mod examples;
 mod execute;
+mod meshes;
 mod motions;
 mod output;
 mod partfile;
@@ -53,8 +55,15 @@ enum Command {
     /// Tell what one motion does to a part (one line of JSON).
     Query(QueryArgs),
     /// The main job: every diagram of a part into a directory, and the best move of every
-    /// guaranteed grasp on stdout.
+    /// guaranteed grasp on stdout. For a mesh (.stl, .obj): every stable pose planned, with the
+    /// tipping check.
     Plan(PlanArgs),
+    /// The stable resting poses of a 3-D part (a mesh: STL or OBJ), with their probabilities,
+    /// margins, footprints and the outlines the fingers meet.
+    Poses(meshes::PosesArgs),
+    /// Plan a catalogue: every part of a folder of part files or of a JSONL file (one part per
+    /// line), in parallel, one JSON line per part in input order into RESULTS.
+    Batch(batch::BatchArgs),
     /// Run `plan` on every built-in example part, into one directory.
     Demo(DemoArgs),
     /// List the built-in example parts, or copy their files out.
@@ -86,9 +95,10 @@ pub(crate) fn motion_values() -> impl clap::builder::TypedValueParser<Value = Mo
 
 /// What an analysis must hold for (the core's `Spec`): the friction, the uncertainty bounds
 /// and the untouchable edges. Each replaces (the edges add to) the part file's.
-#[derive(Args, Debug, Default, Clone)]
+#[derive(Args, Debug, Default, Clone, serde::Serialize)]
 pub struct SpecArgs {
     #[command(flatten)]
+    #[serde(flatten)]
     pub u: UncertaintyArgs,
     /// Make edge eK untouchable (e.g. wet glue): no move may lie a finger flat on it while
     /// pushing, squeezing or in the final grasp. K is the paper's 1-based edge number (`2` or
@@ -96,10 +106,15 @@ pub struct SpecArgs {
     /// file's "avoid_edges".
     #[arg(long = "avoid-edge", value_name = "K", allow_hyphen_values = true)]
     pub avoid_edge: Vec<String>,
+    /// The centre of friction is known only to within R (the part's units) of the file's COF
+    /// (given or default): every answer then holds for every COF in that disk. Replaces a
+    /// region the file's "cof" gives.
+    #[arg(long = "cof-radius", value_name = "R", allow_hyphen_values = true)]
+    pub cof_radius: Option<f64>,
 }
 
 /// The friction coefficient and the uncertainty bounds: each replaces the part file's value.
-#[derive(Args, Debug, Default, Clone)]
+#[derive(Args, Debug, Default, Clone, serde::Serialize)]
 pub struct UncertaintyArgs {
     /// Finger-part friction coefficient, replacing the file's "mu" (a single value: no friction
     /// uncertainty).
@@ -175,7 +190,7 @@ pub struct QueryArgs {
 
 #[derive(Args, Debug)]
 pub struct PlanArgs {
-    /// The part file (JSON).
+    /// The part file (JSON), or a mesh (STL, OBJ).
     pub part: PathBuf,
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
@@ -183,7 +198,7 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub spec: SpecArgs,
     /// Also write the plan (the ranking and the recommendation) as JSON (schema suregrasp/1,
-    /// "kind": "plan") to FILE.
+    /// "kind": "plan"; for a mesh "kind": "mesh-plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
     /// The gripper, where the part lies (with its x-y uncertainty), the obstacles and the part's
@@ -191,6 +206,8 @@ pub struct PlanArgs {
     /// ranks executable candidates first and draws the recommended motion (NAME-motion.svg).
     #[arg(long, value_name = "FILE")]
     pub setup: Option<PathBuf>,
+    #[command(flatten)]
+    pub mesh: meshes::MeshArgs,
 }
 
 #[derive(Args, Debug)]
@@ -223,6 +240,8 @@ fn main() -> ExitCode {
         Command::Diagram(a) => commands::diagram(&a, &mut out),
         Command::Query(a) => commands::query(&a, &mut out),
         Command::Plan(a) => commands::plan(&a, &mut out),
+        Command::Poses(a) => meshes::poses(&a, &mut out),
+        Command::Batch(a) => batch::batch(&a),
         Command::Demo(a) => commands::demo(&a, &mut out),
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),

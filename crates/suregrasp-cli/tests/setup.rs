@@ -179,3 +179,27 @@ fn execute_confirms_the_recommended_motion_and_refuses_what_is_not_a_plan() {
     assert!(r.stderr.contains("--rank 99"), "{}", r.stderr);
     assert!(!dir.path().join("x.json").exists());
 }
+
+#[test]
+fn a_setup_with_a_cof_region_is_refused() {
+    // The motions are derived for one known COF (main's COF regions are not carried into them).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let r = run(&[
+        "plan",
+        &example("triangle"),
+        "--setup",
+        &setup_file("triangle"),
+        "--cof-radius",
+        "0.2",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(r.code, 2, "{}", r.stderr);
+    assert!(
+        r.stderr.contains("--setup: the motions assume"),
+        "{}",
+        r.stderr
+    );
+    assert!(!out.exists() || listing(&out).is_empty());
+}

@@ -376,7 +376,7 @@ mod tests {
             let (a, b) = (d[i], d[(i + 1) % d.len()]);
             let len = (b[0] - a[0]).hypot(b[1] - a[1]);
             let dist = ((b[0] - a[0]) * (1.0 - a[1]) - (b[1] - a[1]) * (1.0 - a[0])) / len;
-            assert!(dist >= 2.0 - 1e-12 && dist < 2.0 + 1e-9, "{dist}");
+            assert!((2.0 - 1e-12..2.0 + 1e-9).contains(&dist), "{dist}");
         }
     }
 

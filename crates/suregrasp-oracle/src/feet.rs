@@ -68,6 +68,9 @@ fn golden(f: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, iters: usize) -> f64 {
 /// edge at heading `phi0` (degrees) in the finger's frame until it reaches `phi_end` (the
 /// edge-flat orientation the push settles at). `Err` if the part turns the other way or does
 /// not get there within `limit` of travel.
+// (Each argument is one quantity of the push as the note names it; a struct would only rename
+// them.)
+#[allow(clippy::too_many_arguments)]
 pub fn push_until(
     vertices: &[[f64; 2]],
     cof: [f64; 2],

@@ -897,6 +897,8 @@ pub fn draw<R: rand::Rng>(
 /// `n` executions of `e`, drawn inside `b` (errors times `scale`) from `seed`, every third
 /// with the adversarial feet, on `jobs` threads; `done` is called after each. The draws depend
 /// on the seed only, not on the threads.
+// (The motion, its bounds, and how to sample and run them: no grouping makes these clearer.)
+#[allow(clippy::too_many_arguments)]
 pub fn run_many(
     e: &Execution,
     b: &Bounds,

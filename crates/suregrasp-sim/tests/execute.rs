@@ -174,7 +174,7 @@ fn planned_motions_succeed_with_errors_inside_their_bounds() {
             // The COF ends where the plan's residual says, along the fingers (with the grip's
             // penetration and hold, a touch tolerance).
             assert!(
-                along[0] - 0.02 <= r.cof_along && r.cof_along <= along[1] + 0.02,
+                (along[0] - 0.02..=along[1] + 0.02).contains(&r.cof_along),
                 "{} {kind} run {i}: the COF ended {} along the fingers, outside {along:?}",
                 p.name(),
                 r.cof_along

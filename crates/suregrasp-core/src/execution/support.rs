@@ -122,6 +122,7 @@ impl Support {
     }
 
     /// The vertex `v` relative to the COF in the finger frame at `theta`.
+    #[cfg(test)]
     pub(crate) fn point(&self, v: usize, theta: f64) -> [f64; 2] {
         [self.proj(v, theta, PLUS_T), self.proj(v, theta, PLUS_N)]
     }
@@ -329,7 +330,7 @@ mod tests {
                     "{t0} {t1} {gamma}"
                 );
                 let d = s.max_difference(t0, t1, gamma, 1.7);
-                assert!(d >= md - 1e-9 && d <= md + 1e-4, "{d} {md}");
+                assert!((md - 1e-9..=md + 1e-4).contains(&d), "{d} {md}");
             }
         }
     }
