@@ -38,7 +38,9 @@ fn plan_with_a_setup_prints_writes_and_draws_the_recommended_motion() {
     assert!(r.stdout.contains("guarantees: "));
     assert!(listing(&out).contains(&"triangle-motion.svg".to_string()));
     let svg = fs::read_to_string(out.join("triangle-motion.svg")).unwrap();
-    assert!(svg.contains("class=\"swept\"") && svg.contains("class=\"obstacle\""));
+    assert!(svg.contains("class=\"swept\"") && svg.contains("class=\"finger-start\""));
+    // The shipped setup's obstacles are far from the triangle's motion: named, not drawn.
+    assert!(svg.contains("out of the view (farther than 15 % of the motion's size): wall, box"));
     let v: Value = serde_json::from_str(&fs::read_to_string(&json).unwrap()).unwrap();
     let e = &v["execution"];
     let ranking = e["ranking"].as_array().unwrap();
