@@ -123,7 +123,11 @@ pub(crate) fn plan_document_with(
 ) -> Result<String> {
     let u = stated(a);
     let doc = PlanDoc {
-        report: report::PlanReport::new(a.part(), p, u.as_ref()),
+        report: report::PlanReport::new(a.part(), p, u.as_ref()).with_symmetry(
+            a.part(),
+            &a.symmetry(),
+            p,
+        ),
         uncertainty: u,
         execution,
         cof_region: stated_cof(a),
