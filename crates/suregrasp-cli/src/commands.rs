@@ -164,6 +164,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         stem: format!("{}-figure3", analysis.part().name()),
         kinds: Some(&[DiagramKind::SqueezeGrasp]),
         json: None,
+        setup: None,
     };
     let mut p = plan_part(&analysis, Some(&outline), &a.out, &files)?;
     p.header = Some(format!(
@@ -217,10 +218,23 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         not_the_part("--json", j, &a.part)?;
     }
     if crate::meshes::is_mesh(&a.part) {
+        if a.setup.is_some() {
+            return Err(request::bad(format!(
+                "--setup: {} is a mesh: motions are computed for a planar part file only (plan one pose's outline as a part file)",
+                a.part.display()
+            )));
+        }
         return plan_mesh(a, out);
     }
     crate::meshes::no_mesh_options(&a.mesh, &a.part)?;
     let Request { analysis, outline } = request::analysis(&a.part, &a.spec)?;
+    if a.setup.is_some() && !analysis.spec().cof.is_point() {
+        // The motions' bounds (offsets, pushing distance, drift) are derived for one known
+        // COF; a region would need each of them over the region.
+        return Err(request::bad(
+            "--setup: the motions assume the part's own centre of friction; a COF region (--cof-radius or the part file's) is not supported with --setup".into(),
+        ));
+    }
     // A destination that will be refused fails now, not after the computation (and before
     // --out is created); write_set checks again.
     // (A --json inside a --out not yet made is checked when written.)
@@ -232,8 +246,15 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
+    // The setup (issue 11): read after the part file, so its errors come in the same order as
+    // every other input's.
+    let setup = match &a.setup {
+        Some(path) => Some(crate::motions::read_setup(path)?),
+        None => None,
+    };
     let files = Files {
         json: a.json.clone(),
+        setup,
         ..Files::all(analysis.part().name())
     };
     let mut planned = plan_part(&analysis, Some(&outline), &a.out, &files)?;
@@ -278,6 +299,9 @@ struct Files {
     kinds: Option<&'static [DiagramKind]>,
     /// The plan document (`--json`).
     json: Option<PathBuf>,
+    /// `plan --setup`: each candidate's motion, in the plan document and the lines, and the
+    /// recommended motion's drawing.
+    setup: Option<suregrasp_core::setup::Setup>,
 }
 
 impl Files {
@@ -286,6 +310,7 @@ impl Files {
             stem: stem.to_string(),
             kinds: None,
             json: None,
+            setup: None,
         }
     }
 }
@@ -326,13 +351,36 @@ fn plan_part(
             written.push(OutFile::derived(dir.join(format!("{stem}.{ext}")), text));
         }
     }
+    let mut lines = crate::text::plan_lines(a, &p);
+    let Some(setup) = &files.setup else {
+        if let Some(path) = &files.json {
+            written.push(OutFile::named(path, plan_document(a, &p)?));
+        }
+        return Ok(Planned {
+            header: None,
+            files: written,
+            lines,
+        });
+    };
+    // With a setup: the motions (crate::motions), added to the document, the lines and the
+    // files.
+    let ep = crate::motions::executable(a, setup)?;
     if let Some(path) = &files.json {
-        written.push(OutFile::named(path, plan_document(a, &p)?));
+        written.push(OutFile::named(
+            path,
+            crate::motions::plan_document(a, &p, &ep, setup)?,
+        ));
     }
+    let (name, svg) = crate::motions::motion_svg(a, &ep, setup);
+    written.push(OutFile::derived(
+        dir.join(format!("{}-{name}.svg", files.stem)),
+        svg,
+    ));
+    lines.extend(crate::motions::lines(a, &ep));
     Ok(Planned {
         header: None,
         files: written,
-        lines: crate::text::plan_lines(a, &p),
+        lines,
     })
 }
 

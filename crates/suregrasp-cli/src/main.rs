@@ -8,10 +8,13 @@ mod batch;
 mod commands;
 mod documents;
 mod examples;
+mod execute;
 mod meshes;
+mod motions;
 mod output;
 mod partfile;
 mod request;
+mod setupfile;
 mod simulate;
 mod text;
 mod validate;
@@ -69,6 +72,9 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Check the diagrams against the physics simulation on sampled moves.
     Validate(validate::ValidateArgs),
+    /// Run a planned motion (`plan --setup --json`) in the physics simulation at the part's
+    /// real size, with errors drawn inside the plan's bounds.
+    Execute(execute::ExecuteArgs),
 }
 
 /// The diagram kinds as clap values: the core's names, each with its description.
@@ -205,6 +211,11 @@ pub struct PlanArgs {
     /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
     #[arg(long)]
     pub png: bool,
+    /// The gripper, where the part lies (with its x-y uncertainty), the obstacles and the part's
+    /// body (a setup file, JSON; see USAGE): adds each candidate's motion in the table frame,
+    /// ranks executable candidates first and draws the recommended motion (NAME-motion.svg).
+    #[arg(long, value_name = "FILE")]
+    pub setup: Option<PathBuf>,
     #[command(flatten)]
     pub mesh: meshes::MeshArgs,
 }
@@ -248,6 +259,7 @@ fn main() -> ExitCode {
         Command::Parts(a) => commands::parts(&a, &mut out),
         Command::Simulate(a) => simulate::simulate(&a, &mut out),
         Command::Validate(a) => validate::validate(&a, &mut out),
+        Command::Execute(a) => execute::execute(&a, &mut out),
     };
     match result {
         Ok(code) => code,

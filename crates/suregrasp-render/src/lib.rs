@@ -121,6 +121,7 @@ mod frame;
 mod labels;
 mod layout;
 mod legend;
+pub mod motion;
 mod names;
 mod outline;
 mod palette;

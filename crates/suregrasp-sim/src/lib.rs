@@ -68,6 +68,7 @@
 //! assert_eq!(r.fingers[0], Touch::Edge { edge: 0 });
 //! ```
 
+pub mod execute;
 pub mod mesh3d;
 pub mod moves3d;
 pub mod push;
