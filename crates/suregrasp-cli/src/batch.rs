@@ -305,7 +305,8 @@ fn process(ctx: &Ctx<'_>, item: &Item) -> (String, Tally) {
             }
             Body::Text(Err(message)) => return Err(bad(message.clone())),
         };
-        let (a, warnings) = request::analysis_of_text(&label, &stem, &text, &ctx.flags)?;
+        let (request, warnings) = request::analysis_of_text(&label, &stem, &text, &ctx.flags)?;
+        let a = request.analysis;
         let t1 = Instant::now();
         let p = a.plan();
         let t2 = Instant::now();

@@ -4,8 +4,8 @@
 
 use crate::documents::{diagram_documents, plan_document, query_line};
 use crate::examples::EXAMPLES;
-use crate::output::{resolve, write_set, Dest, Out, OutFile};
-use crate::request::{self, bad, check_angle, check_phi, check_uncertainty_flags};
+use crate::output::{add_pngs, png_of, resolve, write_set, Dest, Out, OutFile};
+use crate::request::{self, bad, check_angle, check_phi, check_uncertainty_flags, Request};
 use crate::{DemoArgs, DiagramArgs, PartsArgs, PlanArgs, QueryArgs};
 use anyhow::{anyhow, Context, Result};
 use std::path::{Path, PathBuf};
@@ -43,29 +43,42 @@ fn not_the_part(flag: &str, out: &Path, part: &Path) -> Result<()> {
     Ok(())
 }
 
-/// `suregrasp diagram KIND PART [SPEC] [--svg FILE] [--json FILE]`.
-pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
-    check_uncertainty_flags(&a.spec.u)?;
-    if let (Some(s), Some(j)) = (&a.svg, &a.json) {
-        if s == j || same_file(s, j) {
-            return Err(bad(format!(
-                "--svg and --json name the same file: {}",
-                s.display()
-            )));
+/// Refuse two output flags naming one file (`--svg` and `--png`, say).
+pub(crate) fn distinct_outputs(outputs: &[(&str, &Option<PathBuf>)]) -> Result<()> {
+    for (i, (fa, a)) in outputs.iter().enumerate() {
+        for (fb, b) in &outputs[i + 1..] {
+            if let (Some(a), Some(b)) = (a, b) {
+                let resolved = |p: &Path| resolve(p, Dest::Named).ok();
+                if a == b || same_file(a, b) || resolved(a).is_some_and(|r| Some(r) == resolved(b))
+                {
+                    return Err(bad(format!(
+                        "{fa} and {fb} name the same file: {}",
+                        a.display()
+                    )));
+                }
+            }
         }
     }
-    for (flag, p) in [("--svg", &a.svg), ("--json", &a.json)] {
+    Ok(())
+}
+
+/// `suregrasp diagram KIND PART [SPEC] [--svg FILE] [--png FILE] [--json FILE]`.
+pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
+    check_uncertainty_flags(&a.spec.u)?;
+    let outputs = [("--svg", &a.svg), ("--png", &a.png), ("--json", &a.json)];
+    distinct_outputs(&outputs)?;
+    for (flag, p) in outputs {
         if let Some(p) = p {
             not_the_part(flag, p, &a.part)?;
         }
     }
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let Request { analysis, outline } = request::analysis(&a.part, &a.spec)?;
     // Refused destinations fail before the computation; write_set checks again.
-    for p in [&a.svg, &a.json].into_iter().flatten() {
+    for p in outputs.iter().filter_map(|(_, p)| p.as_ref()) {
         resolve(p, Dest::Named)?;
     }
     let diagram = analysis.diagram(a.kind);
-    if a.svg.is_none() && a.json.is_none() {
+    if outputs.iter().all(|(_, p)| p.is_none()) {
         for line in crate::text::summary(&analysis, &diagram) {
             out.line(&line)?;
         }
@@ -76,10 +89,15 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
     let nominal = analysis
         .uncertain()
         .then(|| analysis.nominal().diagram(a.kind));
-    let (svg, json) = diagram_documents(&analysis, &diagram, nominal.as_ref(), None)?;
+    let (svg, json) =
+        diagram_documents(&analysis, Some(&outline), &diagram, nominal.as_ref(), None)?;
+    let png = a.png.as_ref().map(|p| png_of(&svg, p)).transpose()?;
     let mut files = Vec::new();
     if let Some(p) = &a.svg {
         files.push(OutFile::named(p, svg));
+    }
+    if let (Some(p), Some(png)) = (&a.png, png) {
+        files.push(OutFile::named(p, png));
     }
     if let Some(p) = &a.json {
         files.push(OutFile::named(p, json));
@@ -100,7 +118,7 @@ pub fn diagram(a: &DiagramArgs, out: &mut Out) -> Result<ExitCode> {
 pub fn query(a: &QueryArgs, out: &mut Out) -> Result<ExitCode> {
     let phi = check_phi("--phi", a.phi)?;
     let delta = check_angle("--delta", a.delta)?;
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let analysis = request::analysis(&a.part, &a.spec)?.analysis;
     let mut report = analysis.query(a.motion, Move { delta, phi });
     if a.text {
         report.phi = a.phi;
@@ -122,14 +140,17 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
     let mut planned: Vec<Planned> = Vec::new();
     // (The built-in parts are valid; a failure here is a bug.)
     for e in EXAMPLES {
-        let analysis = request::example_analysis(e, None)
+        let Request { analysis, outline } = request::example_analysis(e, None)
             .map_err(|err| anyhow!("built-in example {}: {err:#}", e.name))?;
         let files = Files::all(analysis.part().name());
-        planned.push(plan_part(&analysis, &a.out, &files)?);
+        planned.push(plan_part(&analysis, Some(&outline), &a.out, &files)?);
     }
     // The paper's Figure 3: the triangle under friction and pose uncertainty.
     let e = &EXAMPLES[0];
-    let triangle = request::example_analysis(e, Some([FIGURE3.mu_min, FIGURE3.mu_max]))
+    let Request {
+        analysis: triangle,
+        outline,
+    } = request::example_analysis(e, Some([FIGURE3.mu_min, FIGURE3.mu_max]))
         .map_err(|err| anyhow!("built-in example {}: {err:#}", e.name))?;
     let analysis = Analysis::new(
         triangle.part(),
@@ -145,7 +166,7 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
         json: None,
         setup: None,
     };
-    let mut p = plan_part(&analysis, &a.out, &files)?;
+    let mut p = plan_part(&analysis, Some(&outline), &a.out, &files)?;
     p.header = Some(format!(
         "{} under the uncertainty of Brost's Figure 3:",
         analysis.part().name()
@@ -159,6 +180,11 @@ pub fn demo(a: &DemoArgs, out: &mut Out) -> Result<ExitCode> {
             files: m.files,
             lines: m.lines,
         });
+    }
+    if a.png {
+        for p in &mut planned {
+            add_pngs(&mut p.files)?;
+        }
     }
     publish(planned, out)
 }
@@ -201,7 +227,7 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         return plan_mesh(a, out);
     }
     crate::meshes::no_mesh_options(&a.mesh, &a.part)?;
-    let analysis = request::analysis(&a.part, &a.spec)?;
+    let Request { analysis, outline } = request::analysis(&a.part, &a.spec)?;
     if a.setup.is_some() && !analysis.spec().cof.is_point() {
         // The motions' bounds (offsets, pushing distance, drift) are derived for one known
         // COF; a region would need each of them over the region.
@@ -231,7 +257,11 @@ pub fn plan(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
         setup,
         ..Files::all(analysis.part().name())
     };
-    publish(vec![plan_part(&analysis, &a.out, &files)?], out)
+    let mut planned = plan_part(&analysis, Some(&outline), &a.out, &files)?;
+    if a.png {
+        add_pngs(&mut planned.files)?;
+    }
+    publish(vec![planned], out)
 }
 
 /// `plan MESH`: every stable pose planned (its six diagrams, the poses' drawing and JSON, the
@@ -246,7 +276,11 @@ fn plan_mesh(a: &PlanArgs, out: &mut Out) -> Result<ExitCode> {
     }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create the directory {}", a.out.display()))?;
-    let m = crate::meshes::plan_mesh(&a.part, &a.mesh, &a.spec, &a.out, a.json.as_deref(), true)?;
+    let mut m =
+        crate::meshes::plan_mesh(&a.part, &a.mesh, &a.spec, &a.out, a.json.as_deref(), true)?;
+    if a.png {
+        add_pngs(&mut m.files)?;
+    }
     publish(
         vec![Planned {
             header: None,
@@ -289,8 +323,13 @@ struct Planned {
 }
 
 /// The diagrams of analysis `a` named by `files` in `dir` (and the plan document if asked)
-/// and the plan's lines; nothing is written yet.
-fn plan_part(a: &Analysis, dir: &Path, files: &Files) -> Result<Planned> {
+/// and the plan's lines; nothing is written yet. `outline`: the user's, before the hull.
+fn plan_part(
+    a: &Analysis,
+    outline: Option<&[[f64; 2]]>,
+    dir: &Path,
+    files: &Files,
+) -> Result<Planned> {
     let p = a.plan();
     // Under uncertainty each guaranteed diagram is drawn over the nominal one.
     let nominal = a.uncertain().then(|| a.nominal().diagrams());
@@ -305,7 +344,8 @@ fn plan_part(a: &Analysis, dir: &Path, files: &Files) -> Result<Planned> {
             .find(|g| g.kind == d.kind.name())
             .and_then(|g| g.candidates.first())
             .map(|c| c.mv);
-        let (svg, json) = diagram_documents(a, d, nominal.as_ref().map(|n| &n[i]), chosen)?;
+        let (svg, json) =
+            diagram_documents(a, outline, d, nominal.as_ref().map(|n| &n[i]), chosen)?;
         let stem = format!("{}-{}", files.stem, d.kind.name());
         for (ext, text) in [("svg", svg), ("json", json)] {
             written.push(OutFile::derived(dir.join(format!("{stem}.{ext}")), text));

@@ -165,6 +165,9 @@ pub struct DiagramArgs {
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the diagram as PNG to FILE (the SVG's picture at its size, drawn in-process).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
     /// Write the diagram as JSON (schema suregrasp/1) to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -205,6 +208,9 @@ pub struct PlanArgs {
     /// "kind": "plan"; for a mesh "kind": "mesh-plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
     /// The gripper, where the part lies (with its x-y uncertainty), the obstacles and the part's
     /// body (a setup file, JSON; see USAGE): adds each candidate's motion in the table frame,
     /// ranks executable candidates first and draws the recommended motion (NAME-motion.svg).
@@ -219,6 +225,9 @@ pub struct DemoArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
     pub out: PathBuf,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
 }
 
 #[derive(Args, Debug)]

@@ -128,17 +128,25 @@ pub(crate) fn check_flags(flags: &SpecArgs) -> Result<CheckedFlags<'_>> {
     Ok(CheckedFlags { flags, mu, asked })
 }
 
+/// An analysed request and what only its pictures need from the part file.
+pub(crate) struct Request {
+    pub analysis: Analysis,
+    /// The file's outline as given, before the convex hull (the part keeps only the hull): the
+    /// pictures draw it so a notch stays visible.
+    pub outline: Vec<[f64; 2]>,
+}
+
 /// The validated request of `diagram`, `query` and `plan`: the part file at `path` with the
 /// flags `flags` (warnings to stderr), analysed.
-pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Analysis> {
+pub(crate) fn analysis(path: &Path, flags: &SpecArgs) -> Result<Request> {
     let checked = check_flags(flags)?;
     let label = path.display().to_string();
     let text = read_text(path)?;
-    let (analysis, warnings) = analysis_of_text(&label, &stem_of(path), &text, &checked)?;
+    let (request, warnings) = analysis_of_text(&label, &stem_of(path), &text, &checked)?;
     for w in &warnings {
         eprintln!("warning: {label}: {w}");
     }
-    Ok(analysis)
+    Ok(request)
 }
 
 /// The request of one part file's text `text` (named `label` in messages, `stem` its default
@@ -149,7 +157,7 @@ pub(crate) fn analysis_of_text(
     stem: &str,
     text: &str,
     checked: &CheckedFlags<'_>,
-) -> Result<(Analysis, Vec<String>)> {
+) -> Result<(Request, Vec<String>)> {
     let flags = checked.flags;
     let file = partfile::parse(label, stem, text, checked.mu).map_err(anyhow::Error::new)?;
     let u = merged_uncertainty(label, &file.u, &flags.u)?;
@@ -181,23 +189,32 @@ pub(crate) fn analysis_of_text(
         },
     )?;
     Ok((
-        analysis,
+        Request {
+            analysis,
+            outline: file.outline,
+        },
         file.warnings.iter().map(|w| w.to_string()).collect(),
     ))
 }
 
 /// The request of a built-in example part (`demo`): its file's spec, with `mu` replacing its
 /// friction when given.
-pub(crate) fn example_analysis(e: &examples::Example, mu: Option<[f64; 2]>) -> Result<Analysis> {
-    let p = build(&examples::label(e), e.name, e.text, mu)?;
-    new_analysis(
+pub(crate) fn example_analysis(e: &examples::Example, mu: Option<[f64; 2]>) -> Result<Request> {
+    // No warnings: a built-in part's are known and said in its description (the L bracket is
+    // analysed as its hull), and `demo` would repeat them on every run.
+    let p = partfile::parse(&examples::label(e), e.name, e.text, mu).map_err(anyhow::Error::new)?;
+    let analysis = new_analysis(
         &p.part,
         Spec {
             uncertainty: p.u,
             avoid: p.avoid_edges,
             cof: p.cof_region,
         },
-    )
+    )?;
+    Ok(Request {
+        analysis,
+        outline: p.outline,
+    })
 }
 
 fn new_analysis(part: &Part, spec: Spec) -> Result<Analysis> {

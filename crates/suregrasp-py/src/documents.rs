@@ -124,25 +124,32 @@ pub fn query_json(
 }
 
 /// The SVG the CLI draws for `diagram` of `a`: under uncertainty over the nominal diagram
-/// `nominal`, with the chosen move `chosen` and the rectangle of the given uncertainty.
+/// `nominal`, with the chosen move `chosen` and the rectangle of the given uncertainty;
+/// `outline` is the part's vertices as given (drawn with its notches, the COF region too, as
+/// the CLI's `documents::diagram_documents` draws them).
 pub fn diagram_svg(
     a: &Analysis,
+    outline: &[[f64; 2]],
     diagram: &Diagram,
     nominal: Option<&Diagram>,
     chosen: Option<suregrasp_core::diagram::Move>,
 ) -> String {
     let part = a.part();
     let u = &a.spec().uncertainty;
-    let options = suregrasp_render::Options { avoid: a.avoided() };
+    let options = suregrasp_render::DrawOptions {
+        avoid: a.avoided(),
+        input_outline: Some(outline),
+        cof_region: Some(&a.spec().cof),
+    };
     match nominal.filter(|_| a.uncertain()) {
-        None => suregrasp_render::diagram_svg_with(part, diagram, &options),
+        None => suregrasp_render::diagram_svg_with(part, diagram, options),
         Some(n) => suregrasp_render::guaranteed_svg_with(
             part,
             n,
             diagram,
             chosen.map(|m| ([m.delta, m.phi], [u.delta, u.phi_total()])),
             &svg_caption(u, &a.spec().cof),
-            &options,
+            options,
         ),
     }
 }

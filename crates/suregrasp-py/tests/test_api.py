@@ -103,7 +103,9 @@ def test_labels_name_what_the_pictures_name():
         a = part.analyse()
         for kind in suregrasp.KINDS:
             d = a.diagram(kind)
-            names = {str(r.label) for r in d.regions}
+            # Regions without area (the octagon's seek/avoidance basins) are neither drawn
+            # nor sketched (the render crate's `names::visible`).
+            names = {str(r.label) for r in d.regions if r.area_deg2 > 1e-9}
             # (regions, and the final-configuration sketches of the squeezing diagrams)
             drawn = set(re.findall(r'data-label="([^"]*)"', d.to_svg()))
             assert names <= drawn, (path.stem, kind, names - drawn)
