@@ -36,6 +36,9 @@ struct PlanDoc {
     report: report::PlanReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncertainty: Option<Uncertainty>,
+    /// `plan --setup`: every candidate's motion (absent without a setup).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    execution: Option<suregrasp_core::execution::report::ExecutionReport>,
     #[serde(skip_serializing_if = "Option::is_none")]
     cof_region: Option<CofRegion>,
 }
@@ -75,25 +78,31 @@ pub(crate) fn stated_cof(a: &Analysis) -> Option<CofRegion> {
 
 /// The SVG and JSON documents of `diagram` of analysis `a`. Under uncertainty the SVG draws
 /// the nominal diagram `nominal` faintly beneath, and `chosen` (a move) with the rectangle of
-/// the given uncertainty.
+/// the given uncertainty. `outline` is the user's outline before the hull (drawn with the
+/// hull dashed over its notches), when there is one.
 pub(crate) fn diagram_documents(
     a: &Analysis,
+    outline: Option<&[[f64; 2]]>,
     diagram: &Diagram,
     nominal: Option<&Diagram>,
     chosen: Option<Move>,
 ) -> Result<(String, String)> {
     let part = a.part();
     let u = &a.spec().uncertainty;
-    let options = suregrasp_render::Options { avoid: a.avoided() };
+    let options = suregrasp_render::DrawOptions {
+        avoid: a.avoided(),
+        input_outline: outline,
+        cof_region: Some(&a.spec().cof),
+    };
     let svg = match nominal.filter(|_| a.uncertain()) {
-        None => suregrasp_render::diagram_svg_with(part, diagram, &options),
+        None => suregrasp_render::diagram_svg_with(part, diagram, options),
         Some(n) => suregrasp_render::guaranteed_svg_with(
             part,
             n,
             diagram,
             chosen.map(|m| ([m.delta, m.phi], [u.delta, u.phi_total()])),
             &svg_caption(u, &a.spec().cof),
-            &options,
+            options,
         ),
     };
     let doc = DiagramDoc {
@@ -109,6 +118,15 @@ pub(crate) fn diagram_documents(
 
 /// The plan's JSON document.
 pub(crate) fn plan_document(a: &Analysis, p: &Plan) -> Result<String> {
+    plan_document_with(a, p, None)
+}
+
+/// The plan's JSON document with the motions of `plan --setup`, when given.
+pub(crate) fn plan_document_with(
+    a: &Analysis,
+    p: &Plan,
+    execution: Option<suregrasp_core::execution::report::ExecutionReport>,
+) -> Result<String> {
     let u = stated(a);
     let doc = PlanDoc {
         report: report::PlanReport::new(a.part(), p, u.as_ref()).with_symmetry(
@@ -117,6 +135,7 @@ pub(crate) fn plan_document(a: &Analysis, p: &Plan) -> Result<String> {
             p,
         ),
         uncertainty: u,
+        execution,
         cof_region: stated_cof(a),
     };
     let mut text = to_json(a.part(), &doc).context("cannot serialize the plan")?;

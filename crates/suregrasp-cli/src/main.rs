@@ -8,10 +8,13 @@ mod batch;
 mod commands;
 mod documents;
 mod examples;
+mod execute;
 mod meshes;
+mod motions;
 mod output;
 mod partfile;
 mod request;
+mod setupfile;
 mod simulate;
 mod text;
 mod validate;
@@ -74,6 +77,9 @@ enum Command {
     /// the answer at any move under the pointer, live uncertainty sliders, the plan's ranking
     /// and the physics run of a move animated.
     View(view::ViewArgs),
+    /// Run a planned motion (`plan --setup --json`) in the physics simulation at the part's
+    /// real size, with errors drawn inside the plan's bounds.
+    Execute(execute::ExecuteArgs),
 }
 
 /// The diagram kinds as clap values: the core's names, each with its description.
@@ -164,6 +170,9 @@ pub struct DiagramArgs {
     /// Write the diagram as SVG to FILE.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write the diagram as PNG to FILE (the SVG's picture at its size, drawn in-process).
+    #[arg(long, value_name = "FILE")]
+    pub png: Option<PathBuf>,
     /// Write the diagram as JSON (schema suregrasp/1) to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -204,6 +213,14 @@ pub struct PlanArgs {
     /// "kind": "plan"; for a mesh "kind": "mesh-plan") to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
+    /// The gripper, where the part lies (with its x-y uncertainty), the obstacles and the part's
+    /// body (a setup file, JSON; see USAGE): adds each candidate's motion in the table frame,
+    /// ranks executable candidates first and draws the recommended motion (NAME-motion.svg).
+    #[arg(long, value_name = "FILE")]
+    pub setup: Option<PathBuf>,
     #[command(flatten)]
     pub mesh: meshes::MeshArgs,
 }
@@ -213,6 +230,9 @@ pub struct DemoArgs {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR", default_value = "suregrasp-out")]
     pub out: PathBuf,
+    /// Also write each SVG's picture as PNG beside it (NAME-KIND.png).
+    #[arg(long)]
+    pub png: bool,
 }
 
 #[derive(Args, Debug)]
@@ -245,6 +265,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => simulate::simulate(&a, &mut out),
         Command::Validate(a) => validate::validate(&a, &mut out),
         Command::View(a) => view::view(&a, &mut out),
+        Command::Execute(a) => execute::execute(&a, &mut out),
     };
     match result {
         Ok(code) => code,

@@ -159,7 +159,7 @@ async fn screenshot(c: &Client, name: &str) -> Shot {
     std::fs::write(&path, &bytes).unwrap();
     let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     let mut reader = decoder.read_info().expect("a PNG");
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).expect("a PNG frame");
     assert_eq!(info.bit_depth, png::BitDepth::Eight, "{name}");
     let rgba = match info.color_type {

@@ -77,6 +77,9 @@ fn points(bytes: &[u8]) -> PyResult<Vec<[f64; 2]>> {
 struct NativePart {
     part: Arc<Part>,
     mu: [f64; 2],
+    /// The vertices as given, before the hull: the SVGs draw this outline (notches included),
+    /// as the CLI does.
+    outline: Arc<Vec<[f64; 2]>>,
 }
 
 #[pymethods]
@@ -102,6 +105,7 @@ impl NativePart {
             NativePart {
                 part: Arc::new(part),
                 mu,
+                outline: Arc::new(vertices),
             },
             warnings,
         ))
@@ -165,6 +169,7 @@ impl NativePart {
             .map_err(|e| InternalError::new_err(e.to_string()))?;
         Ok(NativeAnalysis {
             analysis: Arc::new(analysis),
+            outline: Arc::clone(&self.outline),
         })
     }
 }
@@ -193,12 +198,14 @@ fn check_cof_radius(radius: f64) -> PyResult<()> {
 #[pyclass(frozen, module = "suregrasp._suregrasp")]
 struct NativeAnalysis {
     analysis: Arc<Analysis>,
+    outline: Arc<Vec<[f64; 2]>>,
 }
 
 impl NativeAnalysis {
     fn wrap(&self, diagram: Diagram, chosen: Option<Move>) -> NativeDiagram {
         NativeDiagram {
             analysis: Arc::clone(&self.analysis),
+            outline: Arc::clone(&self.outline),
             diagram: Arc::new(diagram),
             chosen,
         }
@@ -221,6 +228,7 @@ impl NativeAnalysis {
         let plan = detached(py, || a.plan())?;
         Ok(NativePlan {
             analysis: Arc::clone(&self.analysis),
+            outline: Arc::clone(&self.outline),
             plan: Arc::new(plan),
         })
     }
@@ -294,6 +302,7 @@ impl NativeAnalysis {
 #[pyclass(frozen, module = "suregrasp._suregrasp")]
 struct NativeDiagram {
     analysis: Arc<Analysis>,
+    outline: Arc<Vec<[f64; 2]>>,
     diagram: Arc<Diagram>,
     chosen: Option<Move>,
 }
@@ -316,9 +325,10 @@ impl NativeDiagram {
     /// move when the diagram came from a plan).
     fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
         let (a, d, chosen) = (&self.analysis, &self.diagram, self.chosen);
+        let outline = &self.outline;
         detached(py, || {
             let nominal = a.uncertain().then(|| a.nominal().diagram(d.kind));
-            documents::diagram_svg(a, d, nominal.as_ref(), chosen)
+            documents::diagram_svg(a, outline, d, nominal.as_ref(), chosen)
         })
     }
 
@@ -375,6 +385,7 @@ impl NativeDiagram {
 #[pyclass(frozen, module = "suregrasp._suregrasp")]
 struct NativePlan {
     analysis: Arc<Analysis>,
+    outline: Arc<Vec<[f64; 2]>>,
     plan: Arc<Plan>,
 }
 
@@ -400,6 +411,7 @@ impl NativePlan {
                     .map(|c| c.mv);
                 NativeDiagram {
                     analysis: Arc::clone(&self.analysis),
+                    outline: Arc::clone(&self.outline),
                     diagram: Arc::new(d.clone()),
                     chosen,
                 }

@@ -7,18 +7,33 @@
 //! and boundaries beneath it at low opacity (class `nominal`), the chosen move (class `chosen`:
 //! a dot and the rectangle `delta +- ud`, `phi +- uphi`, repeated across the phi seam and clipped
 //! to the plot), and legend rows explaining both (class `uncertainty-legend`).
+//!
+//! # Example
+//!
+//! ```
+//! use suregrasp_core::{diagram::DiagramKind, part::Part, push::push_stability};
+//! use suregrasp_core::uncertainty::{guaranteed, Uncertainty};
+//! let (tri, _) = Part::new("triangle", &[[0.0, 0.0], [10.0, 0.0], [3.0, 2.5]], Some([2.6, 1.0]), 0.25)
+//!     .unwrap();
+//! let u = Uncertainty { phi: 3.0, ..Uncertainty::exact(0.25) };
+//! let g = guaranteed(&tri, DiagramKind::PushStability, &u);
+//! let svg = suregrasp_render::guaranteed_svg(&tri, &push_stability(&tri), &g, Some(([90.0, 0.0], [0.0, 3.0])));
+//! assert!(svg.contains("class=\"nominal\"") && svg.contains("class=\"uncertainty-rectangle\""));
+//! ```
 
 use svg::node::element::{Circle, Group, Path, Rectangle, Title};
 
 use suregrasp_core::diagram::Diagram;
 use suregrasp_core::part::Part;
 
-use crate::squeezing::Palette;
-use crate::style::{edge_colour, num};
-use crate::{
-    boundaries, compose, drawn_boundaries, part_name, polygon_d, regions, screen, text, Options,
-    Overlay,
-};
+use crate::draw::{polygon_d, text};
+use crate::figure::{compose, DrawOptions, Overlay};
+use crate::frame::screen;
+use crate::names::part_name;
+use crate::palette::{edge_colour, Palette};
+use crate::regions::{boundaries, drawn_boundaries, regions};
+use crate::simplify;
+use crate::style::num;
 
 /// Opacity of the nominal diagram under the guaranteed one.
 const NOMINAL_OPACITY: f64 = 0.38;
@@ -69,7 +84,7 @@ pub fn guaranteed_svg_with_caption(
         guaranteed,
         chosen,
         caption,
-        &Options::default(),
+        DrawOptions::default(),
     )
 }
 
@@ -87,13 +102,13 @@ pub fn guaranteed_svg_with_caption(
 /// let svg = guaranteed_svg_with(&tri, &d, &d, None, "", &Options { avoid: &[0, 2] });
 /// assert!(svg.contains("untouchable: e1 (input "));
 /// ```
-pub fn guaranteed_svg_with(
+pub fn guaranteed_svg_with<'a>(
     part: &Part,
     nominal: &Diagram,
     guaranteed: &Diagram,
     chosen: Option<([f64; 2], [f64; 2])>,
     caption: &str,
-    options: &Options,
+    options: impl Into<DrawOptions<'a>>,
 ) -> String {
     let squeezing = guaranteed.kind != suregrasp_core::diagram::DiagramKind::PushStability;
     let palette = Palette::new(part, squeezing);
@@ -103,9 +118,10 @@ pub fn guaranteed_svg_with(
         .add(regions(part, nominal, &palette))
         .add(boundaries(
             &drawn_boundaries(nominal, &palette),
-            part.len() > crate::simplify::HUGE,
+            part.len() > simplify::HUGE,
         ));
     let over = chosen.map(|(c, half)| chosen_marker(c, half));
+    let keep_off = chosen.map_or_else(Vec::new, |(c, half)| chosen_segments(c, half));
     let caption = caption.to_string();
     let has_chosen = chosen;
     let legend = move |x: f64, top: f64| uncertainty_legend(x, top, has_chosen, &caption);
@@ -117,18 +133,19 @@ pub fn guaranteed_svg_with(
         ),
         under,
         over,
+        keep_off,
         legend: Box::new(legend),
     };
-    compose(part, guaranteed, Some(&overlay), options)
+    compose(part, guaranteed, Some(&overlay), &options.into())
 }
 
-/// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across
-/// the phi seam shows on both sides) and a dot at the move.
-fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
+/// The chosen move's rectangle on screen: one copy per turn it shows in (a rectangle across
+/// the phi seam shows on both sides).
+fn chosen_rectangles(c: [f64; 2], half: [f64; 2]) -> Vec<Vec<[f64; 2]>> {
     let [delta, phi] = c;
     let [ud, up] = half;
     let phi = phi.rem_euclid(360.0);
-    let mut d = String::new();
+    let mut out = Vec::new();
     for shift in [-360.0, 0.0, 360.0] {
         let (lo, hi) = (phi + shift - up, phi + shift + up);
         if hi < 0.0 || lo > 360.0 {
@@ -140,7 +157,39 @@ fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
             [delta + ud, hi],
             [delta - ud, hi],
         ];
-        let pts: Vec<[f64; 2]> = corners.iter().map(|&p| screen(p)).collect();
+        out.push(corners.iter().map(|&p| screen(p)).collect());
+    }
+    out
+}
+
+/// The marker's outline as segments for the label layout: the rectangles' sides and a small
+/// square around the dot.
+fn chosen_segments(c: [f64; 2], half: [f64; 2]) -> Vec<([f64; 2], [f64; 2])> {
+    let at = screen([c[0], c[1].rem_euclid(360.0)]);
+    let r = 5.0;
+    let dot = vec![
+        [at[0] - r, at[1] - r],
+        [at[0] + r, at[1] - r],
+        [at[0] + r, at[1] + r],
+        [at[0] - r, at[1] + r],
+    ];
+    let mut segs = Vec::new();
+    for ring in chosen_rectangles(c, half).into_iter().chain([dot]) {
+        for i in 0..ring.len() {
+            segs.push((ring[i], ring[(i + 1) % ring.len()]));
+        }
+    }
+    segs
+}
+
+/// The chosen move: its rectangle (with copies one turn up and down, so a rectangle across
+/// the phi seam shows on both sides) and a dot at the move.
+fn chosen_marker(c: [f64; 2], half: [f64; 2]) -> Group {
+    let [delta, phi] = c;
+    let [ud, up] = half;
+    let phi = phi.rem_euclid(360.0);
+    let mut d = String::new();
+    for pts in chosen_rectangles(c, half) {
         polygon_d(&mut d, &pts);
     }
     let at = screen([delta, phi]);

@@ -100,6 +100,8 @@ struct PartFile {
 struct Computed {
     key: String,
     analysis: Analysis,
+    /// The file's outline as given (the pictures draw a notch the hull hides).
+    outline: Vec<[f64; 2]>,
     plan: Plan,
 }
 
@@ -208,12 +210,13 @@ impl App {
         }
         let flags = spec.flags()?;
         let checked = request::check_flags(&flags)?;
-        let (analysis, _) =
+        let (request, _) =
             request::analysis_of_text(&file.label, &file.stem, &file.text, &checked)?;
-        let plan = analysis.plan();
+        let plan = request.analysis.plan();
         let c = Arc::new(Computed {
             key,
-            analysis,
+            analysis: request.analysis,
+            outline: request.outline,
             plan,
         });
         *self.last.lock().expect("not poisoned") = Some(c.clone());
@@ -278,8 +281,13 @@ fn analyze(c: &Computed) -> Result<Value> {
     let nominal = a.uncertain().then(|| a.nominal().diagrams());
     let mut diagrams = Vec::new();
     for (i, d) in c.plan.diagrams.iter().enumerate() {
-        let (svg, _) =
-            crate::documents::diagram_documents(a, d, nominal.as_ref().map(|n| &n[i]), None)?;
+        let (svg, _) = crate::documents::diagram_documents(
+            a,
+            Some(&c.outline),
+            d,
+            nominal.as_ref().map(|n| &n[i]),
+            None,
+        )?;
         diagrams.push(json!({
             "kind": d.kind.name(),
             "about": d.kind.about(),
