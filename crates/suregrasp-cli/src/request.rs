@@ -307,6 +307,12 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
     let label = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| bad(format!("{label}: cannot read the part file: {e}")))?;
+    text_of_bytes(&label, bytes)
+}
+
+/// A part file's contents as text (read from disk, or dropped on the viewer's page), named
+/// `label` in messages.
+pub(crate) fn text_of_bytes(label: &str, bytes: Vec<u8>) -> Result<String> {
     String::from_utf8(bytes).map_err(|e| {
         let what = match e.as_bytes() {
             [0xff, 0xfe, ..] | [0xfe, 0xff, ..] => {
@@ -317,6 +323,12 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
         };
         bad(format!("{label}: cannot read the part file: {what}"))
     })
+}
+
+/// Parse and validate a part file's text without any flag and without printing its warnings
+/// (the viewer shows them on the page).
+pub(crate) fn parse_text(label: &str, stem: &str, text: &str) -> Result<partfile::Parsed> {
+    partfile::parse(label, stem, text, None).map_err(anyhow::Error::new)
 }
 
 /// The default part name of a file: its name without the extension.

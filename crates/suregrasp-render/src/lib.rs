@@ -136,6 +136,7 @@ mod sketches;
 mod style;
 
 pub use figure::{diagram_svg, diagram_svg_with, DrawOptions, Options};
+pub use frame::{plot_frame, PlotFrame};
 pub use png::{svg_to_png, RenderError};
 pub use shrunk::{guaranteed_svg, guaranteed_svg_with, guaranteed_svg_with_caption};
 /// Parts with more vertices than this are drawn simplified (see the crate docs).
